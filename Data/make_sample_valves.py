@@ -14,8 +14,11 @@ Model.
 * Annulus: ellipse with semi-axes a = AP/2 (x), b = CD/2 (y), sampled at polar
   angle theta (radius a b / sqrt((b cos)^2 + (a sin)^2)), saddle height
   z = (h/2) cos 2 theta: high at A2 and P2, low at the commissures.
-* Leaflet height (arc length annulus -> free edge): L = c0 + c1 cos theta +
-  c2 cos 2 theta with L(0) = anterior, L(pi) = posterior, L(+-pi/2) = commissural.
+* Leaflet height (arc length annulus -> free edge): L = Lc + (La - Lc) max(cos
+  theta, 0) + (Lp - Lc) max(-cos theta, 0) with L(0) = La (anterior), L(pi) = Lp
+  (posterior) and a notch at the commissures, L(+-pi/2) = Lc: the two leaflets
+  are lowest where they meet, as in real valves, so the commissures can be
+  found from the data.
 * Column: in the half-plane of theta a chord runs down and inward at ALPHA from
   -z (an open funnel), plus a billow beta sin(pi s), s in [0, 1], along the
   normal toward the atrial side (up and toward the axis).  The chord length is
@@ -102,12 +105,12 @@ def annulus(case, theta):
 
 
 def leaflet_height(case, theta):
-    """Arc length from annulus to free edge (mm) as a smooth function of theta."""
+    """Arc length from annulus to free edge (mm): each leaflet a cosine arch over
+    its half of the annulus, meeting the other in a notch at the commissures."""
     p = _params(case)
-    c1 = (p["anterior"] - p["posterior"]) / 2
-    mean_ap = (p["anterior"] + p["posterior"]) / 2
-    c0, c2 = (mean_ap + p["commissural"]) / 2, (mean_ap - p["commissural"]) / 2
-    height = c0 + c1 * np.cos(theta) + c2 * np.cos(2 * theta)
+    lc = p["commissural"]
+    height = (lc + (p["anterior"] - lc) * np.maximum(np.cos(theta), 0.0)
+              + (p["posterior"] - lc) * np.maximum(-np.cos(theta), 0.0))
     if p["prolapse"]:
         w = prolapse_weight(theta)
         height = (1 - w) * height + w * PROLAPSE["height"]

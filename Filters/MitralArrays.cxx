@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MitralArrays.h"
 
+#include "vtkCellData.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkFieldData.h"
 #include "vtkPoints.h"
 
@@ -37,6 +42,119 @@ void SetFieldVector(vtkFieldData* fieldData, const char* name, const double valu
   array->SetTypedTuple(0, value);
   fieldData->RemoveArray(name);
   fieldData->AddArray(array);
+}
+
+void SetFieldValues(vtkFieldData* fieldData, const char* name, const double* values, int count)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(count);
+  for (int k = 0; k < count; ++k)
+  {
+    array->SetValue(k, values[k]);
+  }
+  fieldData->RemoveArray(name);
+  fieldData->AddArray(array);
+}
+
+void SetValveLandmarks(vtkFieldData* fieldData, const ValveLandmarks& landmarks)
+{
+  const std::array<double, 16> matrix = landmarks.Frame.Matrix();
+  SetFieldValues(fieldData, "ValveFrame", matrix.data(), 16);
+  SetFieldValues(fieldData, "CommissureAngles", landmarks.CommissureAngles.data(), 2);
+  SetFieldValue(fieldData, "AnteriorArcDegrees", landmarks.AnteriorArcDegrees);
+}
+
+bool GetValveLandmarks(vtkFieldData* fieldData, ValveLandmarks& landmarks)
+{
+  vtkDataArray* frame = fieldData ? fieldData->GetArray("ValveFrame") : nullptr;
+  vtkDataArray* angles = fieldData ? fieldData->GetArray("CommissureAngles") : nullptr;
+  if (!frame || !angles || frame->GetNumberOfValues() != 16 || angles->GetNumberOfValues() != 2)
+  {
+    return false;
+  }
+  double matrix[16];
+  for (int k = 0; k < 16; ++k)
+  {
+    matrix[k] = frame->GetComponent(k / frame->GetNumberOfComponents(), k % frame->GetNumberOfComponents());
+  }
+  if (!ValveFrame::FromMatrix(matrix, landmarks.Frame))
+  {
+    return false;
+  }
+  for (int k = 0; k < 2; ++k)
+  {
+    landmarks.CommissureAngles[static_cast<std::size_t>(k)] =
+      angles->GetComponent(k / angles->GetNumberOfComponents(), k % angles->GetNumberOfComponents());
+  }
+  landmarks.AnteriorArcDegrees =
+    WrapDegrees(landmarks.CommissureAngles[0] - landmarks.CommissureAngles[1]);
+  landmarks.CommissuresDetected = true;
+  return true;
+}
+
+ValveLandmarks LandmarksOf(vtkDataSet* mesh)
+{
+  ValveLandmarks landmarks;
+  vtkDataArray* annulusSet = mesh->GetPointData()->GetArray("NSET_ANNULUS");
+  vtkDataArray* freeEdgeSet = mesh->GetPointData()->GetArray("NSET_FREE_EDGE");
+  vtkDataArray* anteriorSet = mesh->GetCellData()->GetArray("ELSET_ANTERIOR");
+  std::vector<Point3> annulus;
+  std::vector<vtkIdType> annulusIds;
+  Point3 freeEdge = Point3::Zero();
+  int freeEdgeCount = 0;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    Point3 x;
+    mesh->GetPoint(p, x.data());
+    if (InSet(annulusSet, p))
+    {
+      annulus.push_back(x);
+      annulusIds.push_back(p);
+    }
+    if (InSet(freeEdgeSet, p))
+    {
+      freeEdge += x;
+      ++freeEdgeCount;
+    }
+  }
+  if (freeEdgeCount > 0)
+  {
+    freeEdge /= freeEdgeCount;
+  }
+  if (GetValveLandmarks(mesh->GetFieldData(), landmarks))
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      landmarks.CommissurePoints[static_cast<std::size_t>(k)] = NearestAtAngle(
+        landmarks.Frame, annulus, landmarks.CommissureAngles[static_cast<std::size_t>(k)]);
+    }
+    landmarks.AnteriorMidpoint = NearestAtAngle(landmarks.Frame, annulus, 0.0);
+    return landmarks;
+  }
+  // Anterior annulus nodes: those of an anterior element.
+  std::vector<char> anterior(annulus.size(), 0);
+  if (anteriorSet)
+  {
+    std::vector<char> onAnterior(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      if (InSet(anteriorSet, c))
+      {
+        mesh->GetCellPoints(c, ids);
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        {
+          onAnterior[static_cast<std::size_t>(ids->GetId(k))] = 1;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < annulus.size(); ++k)
+    {
+      anterior[k] = onAnterior[static_cast<std::size_t>(annulusIds[k])];
+    }
+  }
+  return LandmarksFromMesh(annulus, anterior, freeEdge);
 }
 
 vtkIdType FirstNonFinitePoint(vtkPoints* points)

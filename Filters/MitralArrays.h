@@ -9,12 +9,15 @@
 #ifndef MitralArrays_h
 #define MitralArrays_h
 
+#include "ValveFrame.h"
+
 #include "vtkDataArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <string>
 
+class vtkDataSet;
 class vtkDataSetAttributes;
 class vtkFieldData;
 class vtkPoints;
@@ -38,6 +41,23 @@ void SetFieldValue(vtkFieldData* fieldData, const char* name, double value);
 
 /// Adds (or replaces) a one-tuple, three-component double array @p name in @p fieldData.
 void SetFieldVector(vtkFieldData* fieldData, const char* name, const double value[3]);
+
+/// Adds (or replaces) a double array @p name of @p count values (one component) in @p fieldData.
+void SetFieldValues(vtkFieldData* fieldData, const char* name, const double* values, int count);
+
+/// Writes the valve frame and the commissures as field data: ValveFrame (16 values, row-major
+/// 4 × 4, input → valve coordinates), CommissureAngles (2, degrees, anterolateral first) and
+/// AnteriorArcDegrees.
+void SetValveLandmarks(vtkFieldData* fieldData, const ValveLandmarks& landmarks);
+
+/// Reads what SetValveLandmarks wrote (the commissure points are left for the caller to find on
+/// its annulus); false when the arrays are missing or the frame is not a rigid motion.
+bool GetValveLandmarks(vtkFieldData* fieldData, ValveLandmarks& landmarks);
+
+/// The landmarks of a valve mesh: from its field data when it carries them (the commissure
+/// points are then the annulus nodes at the commissure angles), otherwise derived from its
+/// NSET_ANNULUS, ELSET_ANTERIOR and NSET_FREE_EDGE sets (LandmarksFromMesh).
+ValveLandmarks LandmarksOf(vtkDataSet* mesh);
 }
 
 #endif

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MitralDeckModel.h"
 
+#include "MitralArrays.h"
+
 #include "vtkCellData.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
@@ -68,6 +70,7 @@ std::vector<Point3> ReadVectors(vtkDataSetAttributes* attributes,
 bool MakeDeckModel(vtkPointSet* mesh, FEModel& model, std::string* error)
 {
   model = FEModel();
+  model.HasLandmarks = GetValveLandmarks(mesh->GetFieldData(), model.Landmarks);
   const vtkIdType points = mesh->GetNumberOfPoints();
   model.Nodes.resize(static_cast<std::size_t>(points));
   for (vtkIdType p = 0; p < points; ++p)

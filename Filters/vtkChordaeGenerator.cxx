@@ -38,17 +38,14 @@ mitral::Point3 ToPoint(const double p[3])
 }
 
 /// Chord elements whose interior crosses a leaflet element (touching at their own ends aside).
-int CountChordsCrossingLeaflet(vtkUnstructuredGrid* leaflet,
+int CountChordsCrossingLeaflet(vtkStaticCellLocator* locator,
                                const mitral::Chordae& chordae,
                                const std::vector<mitral::Point3>& points)
 {
-  if (leaflet->GetNumberOfCells() == 0)
+  if (locator->GetDataSet()->GetNumberOfCells() == 0)
   {
     return 0;
   }
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(leaflet);
-  locator->BuildLocator();
   const auto existing = static_cast<int>(points.size());
   auto at = [&](int id) -> const mitral::Point3&
   {
@@ -264,9 +261,11 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
                                  static_cast<int>(entry.first.second));
     }
   }
-  const auto plane = mitral::FitPlane(annulusPoints.size() >= 3 ? annulusPoints : freeEdgePoints);
+  // Everything directional comes from the valve's own frame.
+  const mitral::ValveLandmarks landmarks = mitral::LandmarksOf(input);
+  const mitral::ValveFrame& frame = landmarks.Frame;
   const std::vector<mitral::FreeEdgePiece> pieces = mitral::OrderFreeEdge(
-    freeEdgeNodes, freeEdgeEdges, nodes, plane.first, plane.second, mitral::Point3::UnitX());
+    freeEdgeNodes, freeEdgeEdges, nodes, frame.Origin, frame.Z(), frame.X());
   this->UpdateProgress(0.4);
 
   // Papillary tips and the chordae.
@@ -284,7 +283,8 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
       output->Initialize();
       return 1;
     }
-    parameters.PapillaryTips = mitral::EstimatePapillaryTips(annulusPoints, freeEdgePoints);
+    parameters.PapillaryTips =
+      mitral::EstimatePapillaryTips(landmarks, annulusPoints, freeEdgePoints);
   }
   else
   {
@@ -299,7 +299,7 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
   }
   for (int k = 0; k < 2; ++k)
   {
-    const double height = (parameters.PapillaryTips[k] - plane.first).dot(plane.second);
+    const double height = frame.Height(parameters.PapillaryTips[k]);
     if (height >= 0.0)
     {
       vtkWarningMacro(<< "PapillaryMuscle" << k + 1 << " ("
@@ -308,11 +308,30 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
                          "in the ventricle (toward -z).");
     }
   }
-  const mitral::Chordae chordae = mitral::BuildChordae(nodes, pieces, parameters);
   vtkNew<vtkUnstructuredGrid> leaflet;
   leaflet->SetPoints(points);
   leaflet->SetCells(output->GetCellTypesArray(), output->GetCells());
-  const int crossing = CountChordsCrossingLeaflet(leaflet, chordae, nodes);
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(leaflet);
+  locator->BuildLocator();
+  mitral::Chordae chordae = mitral::BuildChordae(nodes, pieces, parameters);
+  int crossing = CountChordsCrossingLeaflet(locator, chordae, nodes);
+  // Automatic tips whose chordae pass through the leaflet (a wide, dilated annulus) are brought
+  // toward the valve axis in steps until no chord crosses.
+  for (int step = 1; this->AutoPlacePapillaryMuscles && crossing > 0 && step <= 8; ++step)
+  {
+    mitral::ChordaeParameters moved = parameters;
+    moved.PapillaryTips =
+      mitral::EstimatePapillaryTips(landmarks, annulusPoints, freeEdgePoints, 1.0 - 0.1 * step);
+    mitral::Chordae candidate = mitral::BuildChordae(nodes, pieces, moved);
+    const int candidateCrossing = CountChordsCrossingLeaflet(locator, candidate, nodes);
+    if (candidateCrossing < crossing)
+    {
+      parameters = moved;
+      chordae = std::move(candidate);
+      crossing = candidateCrossing;
+    }
+  }
   if (crossing > 0)
   {
     vtkWarningMacro(<< crossing << " of " << chordae.Chords.size()
@@ -376,6 +395,7 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
   fieldData->ShallowCopy(input->GetFieldData());
   const int chordCount = static_cast<int>(chordae.Chords.size());
   mitral::SetFieldValue(fieldData, "ChordCount", chordCount);
+  mitral::SetFieldValue(fieldData, "CrossingChordCount", crossing);
   mitral::SetFieldValue(fieldData, "MainChordCount", mainCount);
   mitral::SetFieldValue(fieldData, "SubChordCount", chordCount - mainCount);
   mitral::SetFieldValue(fieldData, "ChordLengthMin", lengthMin);

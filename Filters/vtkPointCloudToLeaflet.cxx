@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPointCloudToLeaflet.h"
 
-#include "LeafletMesh.h"
-#include "LeafletSurface.h"
-#include "MeshQuality.h"
+#include "LeafletBuilder.h"
 #include "MitralArrays.h"
 #include "MitralParallel.h"
 
@@ -116,6 +114,22 @@ vtkSmartPointer<vtkDoubleArray> NewVectorArray(const char* name,
 
 vtkPointCloudToLeaflet::vtkPointCloudToLeaflet() = default;
 
+void vtkPointCloudToLeaflet::SetNodePlacement(int placement)
+{
+  if (placement != GRADED && placement != TRACED_POINTS)
+  {
+    vtkErrorMacro(<< "NodePlacement " << placement
+                  << " is not one of 0 (Graded) and 1 (TracedPoints); it stays "
+                  << this->NodePlacement << ".");
+    return;
+  }
+  if (placement != this->NodePlacement)
+  {
+    this->NodePlacement = placement;
+    this->Modified();
+  }
+}
+
 int vtkPointCloudToLeaflet::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
@@ -149,50 +163,29 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
     vtkErrorMacro(<< "Cannot build a leaflet: " << error << ".");
     return 1;
   }
-  if (this->CircumferentialResolution < 3 || this->RadialResolution < 2)
-  {
-    vtkErrorMacro(<< "CircumferentialResolution (" << this->CircumferentialResolution
-                  << ") must be at least 3 and RadialResolution (" << this->RadialResolution
-                  << ") at least 2.");
-    return 1;
-  }
-  if (!(this->AnteriorArc > 0.0 && this->AnteriorArc < 360.0))
-  {
-    vtkErrorMacro(<< "AnteriorArc is " << this->AnteriorArc
-                  << " degrees; it must lie strictly between 0 and 360.");
-    return 1;
-  }
-
-  mitral::LeafletGrid grid;
+  mitral::LeafletParameters parameters;
+  parameters.CircumferentialResolution = this->CircumferentialResolution;
+  parameters.RadialResolution = this->RadialResolution;
+  parameters.Shape =
+    this->ElementType == QUAD ? mitral::ElementShape::Quad : mitral::ElementShape::Triangle;
+  parameters.Surface.Smoothing = this->Smoothing;
+  parameters.Surface.Placement = this->NodePlacement == TRACED_POINTS
+    ? mitral::NodePlacement::TracedPoints
+    : mitral::NodePlacement::Graded;
+  parameters.DetectCommissures = this->CommissureDetection;
+  parameters.AnteriorArc = this->AnteriorArc;
+  mitral::Leaflet leaflet;
   auto progress = [this](double fraction) { this->UpdateProgress(0.8 * fraction); };
-  if (!mitral::FitLeafletSurface(
-        cloud, this->CircumferentialResolution, this->RadialResolution, grid, &error, progress))
+  if (!mitral::BuildLeaflet(cloud, parameters, leaflet, &error, progress))
   {
     vtkErrorMacro(<< "Cannot build a leaflet: " << error << ".");
     return 1;
   }
-  const mitral::OrderingCheck ordering = mitral::CheckOrdering(grid);
-  if (ordering.RowsReversed)
+  for (const std::string& warning : leaflet.Warnings)
   {
-    vtkWarningMacro(<< "Row 0 of the cloud lies below its last row: the rows look reversed (the "
-                       "annulus must come first, above the free edge, +z toward the atrium).");
+    vtkWarningMacro(<< warning);
   }
-  if (ordering.ColumnsClockwise)
-  {
-    vtkWarningMacro(
-      << "The annulus columns run clockwise seen from the atrium (+z): the element "
-         "normals will face the atrium, not the ventricle. Reverse the column order.");
-  }
-  if (ordering.Folds > 0)
-  {
-    vtkWarningMacro(<< "The leaflet surface folds over itself at " << ordering.Folds
-                    << " places (self-intersecting): is the point order shuffled? It must be "
-                       "c*R + r, column by column from the annulus to the free edge.");
-  }
-  const mitral::LeafletMesh mesh = mitral::BuildLeafletMesh(
-    std::move(grid),
-    this->ElementType == QUAD ? mitral::ElementShape::Quad : mitral::ElementShape::Triangle,
-    this->AnteriorArc);
+  const mitral::LeafletMesh& mesh = leaflet.Mesh;
   const mitral::LeafletGrid& g = mesh.Grid;
 
   // Nodes and node sets.
@@ -242,18 +235,11 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
     segments[s] = mitral::NewSetArray(
       std::string("ELSET_") + mitral::SegmentName(static_cast<mitral::Segment>(s)), elementCount);
   }
-  mitral::QualitySummary quality;
-  mitral::Point3 corners[4];
   for (vtkIdType e = 0; e < elementCount; ++e)
   {
     const mitral::Segment segment = mesh.Segments[static_cast<std::size_t>(e)];
     (mitral::IsAnterior(segment) ? anterior : posterior)->SetValue(e, 1);
     segments[static_cast<int>(segment)]->SetValue(e, 1);
-    for (int k = 0; k < n; ++k)
-    {
-      corners[k] = g.Nodes[static_cast<std::size_t>(mesh.Connectivity[e * n + k])];
-    }
-    quality.Add(corners, n);
   }
   cellData->AddArray(anterior);
   cellData->AddArray(posterior);
@@ -264,20 +250,16 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
   cellData->AddArray(NewVectorArray("FiberDirection", mesh.FiberDirection));
   cellData->AddArray(NewVectorArray("CrossFiberDirection", mesh.CrossFiberDirection));
 
-  // Measures.
-  const mitral::LeafletMeasures measures = mitral::MeasureLeaflet(mesh);
+  // Frame, landmarks and measures.
+  const mitral::LeafletMeasures& measures = leaflet.Measures;
   vtkFieldData* fieldData = output->GetFieldData();
+  mitral::SetValveLandmarks(fieldData, leaflet.Landmarks);
+  mitral::SetFieldValue(fieldData, "TraceResidual", leaflet.TraceResidual);
   mitral::SetFieldValue(fieldData, "AnnulusPerimeter", measures.AnnulusPerimeter);
   mitral::SetFieldValue(fieldData, "FreeEdgePerimeter", measures.FreeEdgePerimeter);
   mitral::SetFieldValue(fieldData, "LeafletArea", measures.Area);
-  mitral::SetFieldValue(fieldData, "MinimumAngle", quality.MinimumAngle);
-  mitral::SetFieldValue(fieldData, "MaximumAspectRatio", quality.MaximumAspectRatio);
-  if (measures.AnnulusPerimeter < 1.0)
-  {
-    vtkWarningMacro(<< "The annulus perimeter is " << measures.AnnulusPerimeter
-                    << " mm; a mitral annulus is about 100 mm around, so the units look like "
-                       "metres. MitralKit expects millimetres: scale the cloud by 1000.");
-  }
+  mitral::SetFieldValue(fieldData, "MinimumAngle", leaflet.Quality.MinimumAngle);
+  mitral::SetFieldValue(fieldData, "MaximumAspectRatio", leaflet.Quality.MaximumAspectRatio);
   output->Squeeze();
   this->UpdateProgress(1.0);
   return 1;
@@ -291,4 +273,8 @@ void vtkPointCloudToLeaflet::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadialResolution: " << this->RadialResolution << "\n";
   os << indent << "ElementType: " << (this->ElementType == QUAD ? "Quad" : "Triangle") << "\n";
   os << indent << "AnteriorArc: " << this->AnteriorArc << "\n";
+  os << indent << "CommissureDetection: " << this->CommissureDetection << "\n";
+  os << indent << "Smoothing: " << this->Smoothing << "\n";
+  os << indent << "NodePlacement: " << (this->NodePlacement == TRACED_POINTS ? "TracedPoints" : "Graded")
+     << "\n";
 }

@@ -11,12 +11,14 @@
  * around the annulus, with triangles (two per grid quad) or quads whose normals all point to the
  * ventricular side. Point arrays NSET_ANNULUS and NSET_FREE_EDGE; cell arrays ELSET_ANTERIOR,
  * ELSET_POSTERIOR, ELSET_A1 .. ELSET_P3, FiberDirection (circumferential) and
- * CrossFiberDirection (radial); field data AnnulusPerimeter, FreeEdgePerimeter (mm),
+ * CrossFiberDirection (radial); field data ValveFrame (16 values, row-major 4 × 4, input →
+ * valve coordinates), CommissureAngles (2, degrees in the valve frame, anterolateral first),
+ * AnteriorArcDegrees, TraceResidual (mm), AnnulusPerimeter, FreeEdgePerimeter (mm),
  * LeafletArea (mm²), MinimumAngle (degrees) and MaximumAspectRatio.
  *
  * The surface is a tensor-product C² cubic spline interpolation (radial splines per column,
- * then periodic circumferential splines per row, chord-length parameters); see
- * mitral::FitLeafletSurface.
+ * then periodic circumferential splines per row, chord-length parameters), optionally of a
+ * smoothed cloud; the frame and commissures come from the data. See mitral::BuildLeaflet.
  */
 #ifndef vtkPointCloudToLeaflet_h
 #define vtkPointCloudToLeaflet_h
@@ -64,9 +66,40 @@ public:
   ///@}
 
   ///@{
-  /// Degrees of the annulus occupied by the anterior leaflet, centred on column 0. Default 120.
+  /// Degrees of the annulus occupied by the anterior leaflet, centred on column 0, used when
+  /// CommissureDetection is off or finds no commissure. Default 120.
   vtkSetMacro(AnteriorArc, double);
   vtkGetMacro(AnteriorArc, double);
+  ///@}
+
+  ///@{
+  /// Locate both commissures from the data (the two deepest minima of the leaflet height around
+  /// the annulus). Default on.
+  vtkSetMacro(CommissureDetection, bool);
+  vtkGetMacro(CommissureDetection, bool);
+  vtkBooleanMacro(CommissureDetection, bool);
+  ///@}
+
+  ///@{
+  /// Weight of the smoothing of the traced grid (dimensionless, ≥ 0). 0 (default) interpolates
+  /// every traced point; 0.5–5 remove tracing noise and small folds.
+  vtkSetMacro(Smoothing, double);
+  vtkGetMacro(Smoothing, double);
+  ///@}
+
+  enum NodePlacements
+  {
+    GRADED = 0,
+    TRACED_POINTS = 1
+  };
+
+  ///@{
+  /// Where the nodes go: GRADED (default; even along each column, around the annulus in
+  /// proportion to the local leaflet height, for element quality on any valve) or
+  /// TRACED_POINTS (evenly in the cloud's index space: whole refinements keep every traced
+  /// point as a node). An out-of-range value is reported and ignored.
+  void SetNodePlacement(int placement);
+  vtkGetMacro(NodePlacement, int);
   ///@}
 
 protected:
@@ -81,6 +114,9 @@ protected:
   int RadialResolution = 15;
   int ElementType = TRIANGLE;
   double AnteriorArc = 120.0;
+  bool CommissureDetection = true;
+  double Smoothing = 0.0;
+  int NodePlacement = GRADED;
 
 private:
   vtkPointCloudToLeaflet(const vtkPointCloudToLeaflet&) = delete;

@@ -323,7 +323,13 @@ int vtkResectionClip::RequestData(vtkInformation*,
       annulusNodes.push_back(nodes[static_cast<std::size_t>(p)]);
     }
   }
-  const auto plane = mitral::FitPlane(annulusNodes.size() >= 3 ? annulusNodes : nodes);
+  // The valve's own axis when the leaflet carries its frame; otherwise the annulus plane.
+  std::pair<Point3, Point3> plane = mitral::FitPlane(annulusNodes.size() >= 3 ? annulusNodes : nodes);
+  mitral::ValveLandmarks landmarks;
+  if (mitral::GetValveLandmarks(input->GetFieldData(), landmarks))
+  {
+    plane = { landmarks.Frame.Origin, landmarks.Frame.Z() };
+  }
   Point3 regionCentre = Point3::Zero();
   double regionWeight = 0.0;
   for (const mitral::CutFace& face : cut.Removed)

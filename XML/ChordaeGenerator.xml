@@ -31,11 +31,14 @@
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Estimate both papillary tips from the valve geometry: below each commissure, at 60 % of
-          the commissural radius and 30 % of the anteroposterior radius toward the posterior
-          annulus, at the depth below the annulus plane where the mean distance to the free-edge
-          nodes the tip serves is 22 mm (the papillary tip to leaflet distance, 22 +- 5 mm, Gade
-          2014 section 2.1.3). Turn off to place the tips yourself; setting a tip position from
+          Estimate both papillary tips in the valve frame (ValveFrame and CommissureAngles from
+          Point Cloud To Leaflet): below each detected commissure, at 60 % of that commissure's
+          radius and 30 % of the posterior annulus radius toward the posterior, at the depth below
+          the annulus plane where the mean distance to the free-edge nodes the tip serves is 22 mm
+          (the papillary tip to leaflet distance, 22 +- 5 mm, Gade 2014 section 2.1.3). Should any
+          chord then pass through the leaflet (a wide, dilated annulus), both tips are brought
+          toward the valve axis in steps of 10 % until none does; CrossingChordCount (field data)
+          reports what remains. The tips move with the valve when the cloud is moved. Turn off to place the tips yourself; setting a tip position from
           Python turns it off too.
         </Documentation>
       </IntVectorProperty>

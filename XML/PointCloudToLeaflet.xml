@@ -7,13 +7,17 @@
         The input is the cloud traced from 3-D transesophageal echo: CircumferentialPoints columns
         around the annulus, each with R points from the annulus (row 0) to the free edge (row R-1),
         point index c*R + r, in millimetres. A table with x, y, z columns (a CSV file opened in
-        ParaView) or any point set is accepted. Each column gets a natural cubic spline, each
-        resampled row a periodic cubic spline around the annulus (chord-length parameters, nodes
-        evenly spaced in the cloud's index space, so whole refinements reproduce every traced point
-        as a node). The output carries the node sets NSET_ANNULUS and NSET_FREE_EDGE, the element
-        sets ELSET_ANTERIOR, ELSET_POSTERIOR and ELSET_A1 to ELSET_P3, the material axes
-        FiberDirection and CrossFiberDirection, and the annulus perimeter, free-edge perimeter and
-        leaflet area as field data. Element normals point to the ventricular side.
+        ParaView) or any point set is accepted, in any pose (probe or scanner coordinates). Each
+        column gets a natural cubic spline, each node row a periodic cubic spline around the
+        annulus (chord-length parameters). The valve frame (origin at the annulus centroid, +z
+        from the ventricle to the atrium, +x toward the anterior annulus midpoint) and the two
+        commissures are found from the data. The output stays in the input's coordinates and
+        carries the node sets NSET_ANNULUS and NSET_FREE_EDGE, the element sets ELSET_ANTERIOR,
+        ELSET_POSTERIOR and ELSET_A1 to ELSET_P3, the material axes FiberDirection and
+        CrossFiberDirection, and as field data ValveFrame (4x4, input to valve coordinates),
+        CommissureAngles, AnteriorArcDegrees, TraceResidual, the annulus and free-edge perimeters,
+        the leaflet area, MinimumAngle and MaximumAspectRatio. Element normals point to the
+        ventricular side.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -41,16 +45,16 @@
         <IntRangeDomain name="range" min="8" max="8000"/>
         <Documentation>
           Nodes around the annulus in the output mesh (and therefore on the free edge, where the
-          chordae insert). A whole multiple of CircumferentialPoints reproduces every traced
-          column exactly.
+          chordae insert). With NodePlacement TracedPoints, a whole multiple of
+          CircumferentialPoints reproduces every traced column exactly.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RadialResolution" command="SetRadialResolution"
         number_of_elements="1" default_values="15">
         <IntRangeDomain name="range" min="2" max="2000"/>
         <Documentation>
-          Node rows from the annulus to the free edge in the output mesh. A value m*(R-1)+1
-          reproduces every traced row exactly.
+          Node rows from the annulus to the free edge in the output mesh. With NodePlacement
+          TracedPoints, a value m*(R-1)+1 reproduces every traced row exactly.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ElementType" command="SetElementType"
@@ -60,19 +64,57 @@
           <Entry value="1" text="Quad"/>
         </EnumerationDomain>
         <Documentation>
-          Shell element shape: Triangle (two per grid quad, split along the shorter diagonal;
-          exported as S3R) or Quad (exported as S4R).
+          Shell element shape: Triangle (two per grid quad, split along the diagonal that gives
+          the larger smallest angle; exported as S3R) or Quad (exported as S4R).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="AnteriorArc" command="SetAnteriorArc"
         number_of_elements="1" default_values="120">
         <DoubleRangeDomain name="range" min="1" max="359"/>
         <Documentation>
-          Degrees of the annulus occupied by the anterior leaflet, centred on column 0 (A2, on +x).
-          Each leaflet's arc is divided into thirds for the Carpentier segments A1-A3 and P1-P3;
-          segment 1 lies on the +theta side.
+          Degrees of the annulus occupied by the anterior leaflet, centred on column 0, used when
+          CommissureDetection is off or cannot find the commissures (nearly flat leaflet
+          heights). Each leaflet's arc is divided into thirds for the Carpentier segments A1-A3
+          and P1-P3; segment 1 lies on the +theta side (the anterolateral commissure).
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CommissureDetection" command="SetCommissureDetection"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Locate both commissures from the data: the leaflets are lowest where they meet, so the
+          commissures are the two deepest, well separated minima of the traced column lengths
+          around the annulus, refined between columns where the two sides of the notch meet. The
+          anterior leaflet is the arc between them that holds column 0; the segments are thirds of
+          each arc. When the heights are nearly flat (the shallower notch less than 20 % below the
+          lower leaflet's tallest column) a warning says so and AnteriorArc is used.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Smoothing" command="SetSmoothing"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Weight of the smoothing of the traced grid before the splines (dimensionless: the
+          squared second differences along columns and rows against the squared distances to the
+          traced points). 0 interpolates every traced point exactly, as the thesis did; 0.5 to 5
+          remove tracing noise and the small folds it makes near the free edge. TraceResidual
+          (field data) reports the largest distance from a traced point to the surface.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NodePlacement" command="SetNodePlacement"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Graded"/>
+          <Entry value="1" text="TracedPoints"/>
+        </EnumerationDomain>
+        <Documentation>
+          Where the nodes go on the spline surface. Graded (default): evenly along each column,
+          and around the annulus in proportion to the local leaflet height, so that every element
+          has about the same shape on the tall anterior leaflet and in the short commissures, on
+          evenly or unevenly traced columns. TracedPoints: evenly in the cloud's index space, as
+          the thesis did; whole refinements then keep every traced point as a node.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Mitral Valve"/>
       </Hints>

@@ -1,7 +1,10 @@
 # VTK-free algorithms: splines, leaflet meshing, chordae topology, suture pairing, deck text.
 add_library(MitralKitCore STATIC
+  Geometry.cxx
+  ValveFrame.cxx
   CubicSpline.cxx
   LeafletSurface.cxx
+  LeafletBuilder.cxx
   LeafletMesh.cxx
   MeshQuality.cxx
   AbaqusDeck.cxx CalculixDeck.cxx DeckSections.cxx DeckValidation.cxx

@@ -11,42 +11,6 @@
 
 namespace mitral
 {
-namespace
-{
-constexpr double Pi = 3.14159265358979323846;
-
-}
-
-double AngleAbout(const Point3& p, const Point3& centre, const Point3& axis, const Point3& zero)
-{
-  const Point3 e1 = (zero - zero.dot(axis) * axis).normalized();
-  const Point3 e2 = axis.cross(e1);
-  const Point3 d = p - centre;
-  return std::atan2(d.dot(e2), d.dot(e1));
-}
-
-std::pair<Point3, Point3> FitPlane(const std::vector<Point3>& points)
-{
-  Point3 centroid = Point3::Zero();
-  for (const Point3& p : points)
-  {
-    centroid += p;
-  }
-  centroid /= static_cast<double>(std::max<std::size_t>(points.size(), 1));
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Point3& p : points)
-  {
-    scatter += (p - centroid) * (p - centroid).transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
-  Point3 normal = solver.eigenvectors().col(0); // smallest eigenvalue
-  if (normal.z() < 0.0)
-  {
-    normal = -normal;
-  }
-  return { centroid, normal };
-}
-
 std::vector<FreeEdgePiece> OrderFreeEdge(const std::vector<int>& freeEdgeNodes,
                                          const std::vector<std::pair<int, int>>& edges,
                                          const std::vector<Point3>& points,
@@ -276,38 +240,50 @@ Chordae BuildChordae(const std::vector<Point3>& points,
   return chordae;
 }
 
-std::array<Point3, 2> EstimatePapillaryTips(const std::vector<Point3>& annulus,
+std::array<Point3, 2> EstimatePapillaryTips(const ValveLandmarks& landmarks,
+                                            const std::vector<Point3>& annulus,
                                             const std::vector<Point3>& freeEdge,
+                                            double inward,
                                             double tipToLeafletDistance)
 {
-  // Named copies, not a structured binding: C++17 lambdas cannot capture those.
-  const std::pair<Point3, Point3> plane = FitPlane(annulus);
-  const Point3 centre = plane.first;
-  const Point3 normal = plane.second;
-  // In-plane axes: e1 toward the annulus node nearest θ = 0 (+x), e2 = normal × e1.
-  Point3 e1 = Point3::UnitX() - Point3::UnitX().dot(normal) * normal;
-  e1.normalize();
-  const Point3 e2 = normal.cross(e1);
-  auto extreme = [&](const Point3& direction)
+  const ValveFrame& frame = landmarks.Frame;
+  const Point3 centre = frame.Origin;
+  const Point3 normal = frame.Z();
+  const Point3 e1 = frame.X();
+  double posteriorRadius = 0.0;
+  for (const Point3& p : annulus)
   {
-    double best = -HUGE_VAL;
-    for (const Point3& p : annulus)
-    {
-      best = std::max(best, (p - centre).dot(direction));
-    }
-    return best;
-  };
-  const double posteriorRadius = extreme(-e1);
+    posteriorRadius = std::max(posteriorRadius, -(p - centre).dot(e1));
+  }
+  // In-plane unit directions of the two commissures.
+  std::array<Point3, 2> toward;
+  for (int k = 0; k < 2; ++k)
+  {
+    const double theta = landmarks.CommissureAngles[static_cast<std::size_t>(k)] / DegreesPerRadian;
+    toward[static_cast<std::size_t>(k)] = std::cos(theta) * e1 + std::sin(theta) * frame.Y();
+  }
   std::array<Point3, 2> tips;
   for (int k = 0; k < 2; ++k)
   {
-    const Point3 side = k == 0 ? e2 : Point3(-e2);
-    const Point3 above = centre + 0.6 * extreme(side) * side - 0.3 * posteriorRadius * e1;
-    // The free-edge nodes this tip serves: those on its side of the AP plane.
+    const Point3 side = toward[static_cast<std::size_t>(k)];
+    Point3 commissure = landmarks.CommissurePoints[static_cast<std::size_t>(k)] - centre;
+    double radius = (commissure - commissure.dot(normal) * normal).norm();
+    if (!(radius > 0.0))
+    {
+      for (const Point3& p : annulus)
+      {
+        radius = std::max(radius, (p - centre).dot(side));
+      }
+    }
+    const Point3 above = centre + inward * (0.6 * radius * side - 0.3 * posteriorRadius * e1);
+    // The free-edge nodes this tip serves: those nearer its commissure's direction (nodes on
+    // the dividing plane, as on a symmetric valve, serve both, whatever the pose).
+    const Point3 split = side - toward[static_cast<std::size_t>(1 - k)];
+    const double onPlane = 1e-9 * (1.0 + posteriorRadius);
     std::vector<Point3> served;
     for (const Point3& p : freeEdge)
     {
-      if ((p - centre).dot(side) >= 0.0)
+      if ((p - centre).dot(split) >= -onPlane)
       {
         served.push_back(p);
       }

@@ -14,6 +14,7 @@
 #define MitralKit_ChordaeTopology_h
 
 #include "CubicSpline.h"
+#include "ValveFrame.h"
 
 #include <array>
 #include <string>
@@ -78,20 +79,17 @@ Chordae BuildChordae(const std::vector<Point3>& points,
 /// Index along a chord of ElementsPerChord elements of its branch node.
 int BranchIndex(int elementsPerChord, double branchFraction);
 
-/// Estimated papillary tips: below each commissure (annulus nodes nearest θ = ±90°), moved to
-/// 60 % of the commissural radius and 30 % of the AP radius toward the posterior, at the depth
-/// below the least-squares annulus plane that makes the mean distance from the free-edge nodes
-/// each tip serves equal to @p tipToLeafletDistance (22 mm: Gade 2014, §2.1.3).
-std::array<Point3, 2> EstimatePapillaryTips(const std::vector<Point3>& annulus,
+/// Estimated papillary tips, in the valve frame of @p landmarks: tip k hangs below commissure k
+/// (anterolateral first), at @p inward × 60 % of that commissure's radius from the valve axis,
+/// moved @p inward × 30 % of the posterior annulus radius toward the posterior, at the depth
+/// below the annulus plane that makes the mean distance from the free-edge nodes the tip serves
+/// (those nearer its commissure) equal to @p tipToLeafletDistance (22 mm: Gade 2014, §2.1.3).
+/// A smaller @p inward brings both tips toward the axis (see ChordaeGenerator's crossing check).
+std::array<Point3, 2> EstimatePapillaryTips(const ValveLandmarks& landmarks,
+                                            const std::vector<Point3>& annulus,
                                             const std::vector<Point3>& freeEdge,
+                                            double inward = 1.0,
                                             double tipToLeafletDistance = 22.0);
-
-/// Angle of @p p about @p axis through @p centre, measured from the direction @p zero projected
-/// onto the plane normal to the axis, counter-clockwise (radians, in (-π, π]).
-double AngleAbout(const Point3& p, const Point3& centre, const Point3& axis, const Point3& zero);
-
-/// Least-squares plane through @p points: centroid and unit normal oriented toward +z.
-std::pair<Point3, Point3> FitPlane(const std::vector<Point3>& points);
 }
 
 #endif

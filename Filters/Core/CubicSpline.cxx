@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CubicSpline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -174,6 +175,68 @@ std::vector<Point3> CubicSpline::Resample(int count) const
       fraction = 1.0;
     }
     samples.push_back(this->Evaluate(static_cast<int>(whole), fraction));
+  }
+  return samples;
+}
+
+Point3 CubicSpline::EvaluateAt(double t) const
+{
+  const int intervals = this->GetNumberOfIntervals();
+  if (this->Closed)
+  {
+    t = std::fmod(t, static_cast<double>(intervals));
+    if (t < 0.0)
+    {
+      t += intervals;
+    }
+  }
+  else
+  {
+    t = std::min(std::max(t, 0.0), static_cast<double>(intervals));
+  }
+  int whole = static_cast<int>(t);
+  if (whole >= intervals)
+  {
+    whole = intervals - 1;
+  }
+  return this->Evaluate(whole, std::min(1.0, t - whole));
+}
+
+Point3 CubicSpline::EvaluateAtLength(double u) const
+{
+  const int intervals = this->GetNumberOfIntervals();
+  u = std::min(std::max(u, 0.0), this->Parameters.back());
+  int k = static_cast<int>(std::upper_bound(this->Parameters.begin(), this->Parameters.end(), u) -
+                           this->Parameters.begin()) -
+          1;
+  k = std::min(std::max(k, 0), intervals - 1);
+  const double width = this->Parameters[k + 1] - this->Parameters[k];
+  return this->Evaluate(k, width > 0.0 ? std::min(1.0, (u - this->Parameters[k]) / width) : 0.0);
+}
+
+std::vector<Point3> CubicSpline::ResampleByLength(int count) const
+{
+  std::vector<Point3> samples;
+  if (count < 1 || this->GetNumberOfIntervals() < 1)
+  {
+    return samples;
+  }
+  samples.reserve(static_cast<std::size_t>(count));
+  const double total = this->Parameters.back();
+  for (int k = 0; k < count; ++k)
+  {
+    if (k == 0)
+    {
+      samples.push_back(this->Knots.front());
+    }
+    else if (k == count - 1)
+    {
+      samples.push_back(this->Knots.back());
+    }
+    else
+    {
+      samples.push_back(this->EvaluateAtLength(total * k / (count - 1)));
+    }
   }
   return samples;
 }

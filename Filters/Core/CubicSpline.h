@@ -13,16 +13,13 @@
 #ifndef MitralKit_CubicSpline_h
 #define MitralKit_CubicSpline_h
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
+#include "Geometry.h"
 
 #include <string>
 #include <vector>
 
 namespace mitral
 {
-using Point3 = Eigen::Vector3d;
-
 class CubicSpline
 {
 public:
@@ -47,6 +44,17 @@ public:
   /// count - 1 (open) or count (periodic) is a whole multiple of the interval count,
   /// every knot is returned exactly.
   std::vector<Point3> Resample(int count) const;
+
+  /// Point at knot-index coordinate @p t (interval + fraction); wraps around when periodic,
+  /// clamps to the ends when open.
+  Point3 EvaluateAt(double t) const;
+
+  /// Point at chord-length parameter @p u in [0, GetChordLength()].
+  Point3 EvaluateAtLength(double u) const;
+
+  /// Samples @p count points of an open curve evenly in chord length from the first knot to
+  /// the last (first and last knots exactly).
+  std::vector<Point3> ResampleByLength(int count) const;
 
   /// Total chord length of the knot polygon (the parameter range).
   double GetChordLength() const { return this->Parameters.back(); }

@@ -13,6 +13,7 @@
 #define MitralKit_FEModel_h
 
 #include "CubicSpline.h"
+#include "ValveFrame.h"
 
 #include <initializer_list>
 #include <string>
@@ -55,6 +56,10 @@ struct FEModel
   std::vector<Point3> FiberDirection, CrossFiberDirection;
   /// Per node displacement (mm) that closes the resection; empty when there is no suture.
   std::vector<Point3> SutureDisplacement;
+  /// The valve frame and commissure angles, when the mesh carries them (field data ValveFrame
+  /// and CommissureAngles); measures otherwise derive them from the ANNULUS and ANTERIOR sets.
+  ValveLandmarks Landmarks;
+  bool HasLandmarks = false;
 
   int GetNumberOfElements() const { return static_cast<int>(this->Kinds.size()); }
   int GetNumberOfNodes() const { return static_cast<int>(this->Nodes.size()); }

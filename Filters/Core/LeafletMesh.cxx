@@ -1,67 +1,27 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LeafletMesh.h"
 
+#include "MeshQuality.h"
+
 #include <Eigen/Geometry>
+
+#include <algorithm>
 
 #include <cmath>
 
 namespace mitral
 {
-const char* SegmentName(Segment segment)
+namespace
 {
-  static const char* const names[SegmentCount] = { "A1", "A2", "A3", "P1", "P2", "P3" };
-  return names[static_cast<int>(segment)];
+double SmallerMinimumAngle(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
+{
+  const Point3 first[3] = { a, b, c };
+  const Point3 second[3] = { a, c, d };
+  return std::min(MinimumAngleDegrees(first, 3), MinimumAngleDegrees(second, 3));
+}
 }
 
-Segment SegmentAtAngle(double thetaDegrees, double anteriorArcDegrees)
-{
-  double theta = std::fmod(thetaDegrees, 360.0);
-  if (theta < 0.0)
-  {
-    theta += 360.0;
-  }
-  const double half = 0.5 * anteriorArcDegrees;
-  if (theta < half || theta >= 360.0 - half)
-  {
-    const double signedTheta = theta < 180.0 ? theta : theta - 360.0; // (-half, half)
-    const double third = anteriorArcDegrees / 3.0;
-    if (signedTheta >= 0.5 * third)
-    {
-      return Segment::A1;
-    }
-    return signedTheta >= -0.5 * third ? Segment::A2 : Segment::A3;
-  }
-  const double third = (360.0 - anteriorArcDegrees) / 3.0;
-  const double alongPosterior = theta - half; // [0, 360 - arc)
-  if (alongPosterior < third)
-  {
-    return Segment::P1;
-  }
-  return alongPosterior < 2.0 * third ? Segment::P2 : Segment::P3;
-}
-
-Point3 PolygonNormal(const Point3* corners, int count)
-{
-  Point3 sum = Point3::Zero();
-  for (int k = 0; k < count; ++k)
-  {
-    sum += corners[k].cross(corners[(k + 1) % count]);
-  }
-  const double norm = sum.norm();
-  return norm > 0.0 ? Point3(sum / norm) : Point3::Zero();
-}
-
-double PolygonArea(const Point3* corners, int count)
-{
-  Point3 sum = Point3::Zero();
-  for (int k = 1; k + 1 < count; ++k)
-  {
-    sum += (corners[k] - corners[0]).cross(corners[k + 1] - corners[0]);
-  }
-  return 0.5 * sum.norm();
-}
-
-LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, double anteriorArcDegrees)
+LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, const ValveLandmarks& landmarks)
 {
   LeafletMesh mesh;
   mesh.Grid = std::move(grid);
@@ -95,7 +55,10 @@ LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, double anteri
   for (int j = 0; j < g.Columns; ++j)
   {
     const int next = (j + 1) % g.Columns;
-    const Segment segment = SegmentAtAngle(360.0 * (j + 0.5) / g.Columns, anteriorArcDegrees);
+    const Point3 annulusMiddle =
+      0.5 * (g.Nodes[static_cast<std::size_t>(g.NodeId(j, 0))] +
+             g.Nodes[static_cast<std::size_t>(g.NodeId(next, 0))]);
+    const Segment segment = landmarks.SegmentAt(landmarks.Frame.AngleDegrees(annulusMiddle));
     for (int i = 0; i + 1 < g.Rows; ++i)
     {
       const int a = g.NodeId(j, i);
@@ -111,7 +74,7 @@ LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, double anteri
       {
         addElement({ a, b, c, d }, circumferential, segment);
       }
-      else if ((pc - pa).squaredNorm() <= (pd - pb).squaredNorm())
+      else if (SmallerMinimumAngle(pa, pb, pc, pd) >= SmallerMinimumAngle(pb, pc, pd, pa) - 1e-9)
       {
         addElement({ a, b, c }, circumferential, segment);
         addElement({ a, c, d }, circumferential, segment);
@@ -150,22 +113,75 @@ LeafletMeasures MeasureLeaflet(const LeafletMesh& mesh)
   return measures;
 }
 
-OrderingCheck CheckOrdering(const LeafletGrid& g)
+double TraceResidual(const PointCloud& traced, const LeafletMesh& mesh)
 {
+  const LeafletGrid& g = mesh.Grid;
+  const int n = mesh.NodesPerElement;
+  const int perColumn = (g.Rows - 1) * (n == 3 ? 2 : 1); // elements of one node column
+  if (g.ColumnKnots.size() != static_cast<std::size_t>(g.Columns) || traced.Columns <= 0)
+  {
+    return 0.0;
+  }
+  double worst = 0.0;
+  for (int c = 0; c < traced.Columns; ++c)
+  {
+    // Node columns whose knot coordinate lies within one cloud interval of column c.
+    std::vector<int> window;
+    for (int j = 0; j < g.Columns; ++j)
+    {
+      double d = std::fabs(g.ColumnKnots[static_cast<std::size_t>(j)] - c);
+      d = std::min(d, traced.Columns - d);
+      if (d <= 1.0 + 1e-9)
+      {
+        window.push_back(j);
+        window.push_back((j + g.Columns - 1) % g.Columns);
+      }
+    }
+    for (int r = 0; r < traced.Rows; ++r)
+    {
+      const Point3& p = traced.Points[static_cast<std::size_t>(c * traced.Rows + r)];
+      double best = HUGE_VAL;
+      for (int j : window)
+      {
+        for (int e = j * perColumn; e < (j + 1) * perColumn; ++e)
+        {
+          const int* ids = &mesh.Connectivity[static_cast<std::size_t>(e) * n];
+          const Point3& a = g.Nodes[static_cast<std::size_t>(ids[0])];
+          for (int k = 1; k + 1 < n; ++k)
+          {
+            best = std::min(best,
+                            PointTriangleDistance(p, a, g.Nodes[static_cast<std::size_t>(ids[k])],
+                                                  g.Nodes[static_cast<std::size_t>(ids[k + 1])]));
+          }
+        }
+      }
+      worst = std::max(worst, best);
+    }
+  }
+  return worst;
+}
+
+OrderingCheck CheckOrdering(const LeafletGrid& g, const ValveFrame& frame, int cloudRows)
+{
+  // Neighbouring cells more than 120° apart: the surface turns back on itself. A tight but
+  // smooth bend (a billowing scallop, the end of a closed valve's coaptation slot) stays
+  // well below that at the default resolution.
+  const double FoldCosine = -0.5;
   OrderingCheck check;
   double twiceArea = 0.0;
-  double annulusZ = 0.0;
-  double freeEdgeZ = 0.0;
+  double annulusRadius = 0.0;
+  double freeEdgeRadius = 0.0;
   for (int j = 0; j < g.Columns; ++j)
   {
-    const Point3& a = g.Nodes[static_cast<std::size_t>(g.NodeId(j, 0))];
-    const Point3& b = g.Nodes[static_cast<std::size_t>(g.NodeId((j + 1) % g.Columns, 0))];
+    const Point3 a = frame.ToValve(g.Nodes[static_cast<std::size_t>(g.NodeId(j, 0))]);
+    const Point3 b = frame.ToValve(g.Nodes[static_cast<std::size_t>(g.NodeId((j + 1) % g.Columns, 0))]);
+    const Point3 f = frame.ToValve(g.Nodes[static_cast<std::size_t>(g.NodeId(j, g.Rows - 1))]);
     twiceArea += a.x() * b.y() - b.x() * a.y();
-    annulusZ += a.z();
-    freeEdgeZ += g.Nodes[static_cast<std::size_t>(g.NodeId(j, g.Rows - 1))].z();
+    annulusRadius += std::hypot(a.x(), a.y());
+    freeEdgeRadius += std::hypot(f.x(), f.y());
   }
   check.ColumnsClockwise = twiceArea < 0.0;
-  check.RowsReversed = annulusZ < freeEdgeZ;
+  check.RowsReversed = annulusRadius < freeEdgeRadius;
   // Normals of the grid cells, in the element order of BuildLeafletMesh.
   auto normal = [&](int j, int i)
   {
@@ -176,15 +192,42 @@ OrderingCheck CheckOrdering(const LeafletGrid& g)
                                 g.Nodes[static_cast<std::size_t>(g.NodeId(next, i))] };
     return PolygonNormal(corners, 4);
   };
+  auto cloudColumn = [&](int j)
+  {
+    return g.ColumnKnots.size() == static_cast<std::size_t>(g.Columns)
+             ? static_cast<int>(g.ColumnKnots[static_cast<std::size_t>(j)])
+             : j;
+  };
+  auto cloudRow = [&](int i)
+  { return g.Rows > 1 ? static_cast<int>(std::lround(static_cast<double>(i) * (cloudRows - 1) / (g.Rows - 1))) : 0; };
+  auto mark = [&](int j, int i)
+  {
+    const int c = cloudColumn(j);
+    const int r = cloudRow(i);
+    if (check.Folds == 0)
+    {
+      check.FoldColumns[0] = check.FoldColumns[1] = c;
+      check.FoldRows[0] = check.FoldRows[1] = r;
+    }
+    check.FoldColumns[0] = std::min(check.FoldColumns[0], c);
+    check.FoldColumns[1] = std::max(check.FoldColumns[1], c);
+    check.FoldRows[0] = std::min(check.FoldRows[0], r);
+    check.FoldRows[1] = std::max(check.FoldRows[1], r);
+    ++check.Folds;
+  };
   for (int j = 0; j < g.Columns; ++j)
   {
     for (int i = 0; i + 1 < g.Rows; ++i)
     {
+      ++check.Cells;
       const Point3 n = normal(j, i);
-      check.Folds += n.dot(normal((j + 1) % g.Columns, i)) < 0.0;
-      if (i + 2 < g.Rows)
+      if (n.dot(normal((j + 1) % g.Columns, i)) < FoldCosine)
       {
-        check.Folds += n.dot(normal(j, i + 1)) < 0.0;
+        mark(j, i);
+      }
+      if (i + 2 < g.Rows && n.dot(normal(j, i + 1)) < FoldCosine)
+      {
+        mark(j, i);
       }
     }
   }

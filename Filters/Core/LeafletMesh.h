@@ -11,6 +11,7 @@
 #define MitralKit_LeafletMesh_h
 
 #include "LeafletSurface.h"
+#include "ValveFrame.h"
 
 #include <array>
 #include <vector>
@@ -22,27 +23,6 @@ enum class ElementShape
   Triangle,
   Quad,
 };
-
-/// Carpentier segments; 1 is on the +θ side (the commissure at θ = +90°).
-enum class Segment : unsigned char
-{
-  A1,
-  A2,
-  A3,
-  P1,
-  P2,
-  P3,
-};
-constexpr int SegmentCount = 6;
-const char* SegmentName(Segment segment);
-inline bool IsAnterior(Segment segment)
-{
-  return segment <= Segment::A3;
-}
-
-/// Segment of a point at nominal annulus angle @p thetaDegrees (θ = 0 at A2) when the anterior
-/// leaflet spans @p anteriorArcDegrees centred on θ = 0; each leaflet's arc is cut in thirds.
-Segment SegmentAtAngle(double thetaDegrees, double anteriorArcDegrees);
 
 struct LeafletMesh
 {
@@ -62,9 +42,13 @@ struct LeafletMesh
 };
 
 /// Connects the grid. Each quad of the grid becomes one quad or two triangles split along the
-/// shorter diagonal. The segment of an element is taken at its nominal angle
-/// 360° · (j + ½) / Columns, i.e. in the cloud's column index space (column 0 at θ = 0).
-LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, double anteriorArcDegrees);
+/// diagonal that gives the larger smallest angle (ties: the a–c diagonal). The segment of an
+/// element column is the one at the valve-frame angle of the middle of its annulus edge.
+LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, const ValveLandmarks& landmarks);
+
+/// Largest distance from a traced point to the mesh surface (each point is looked for among
+/// the elements of the node columns around its own column).
+double TraceResidual(const PointCloud& traced, const LeafletMesh& mesh);
 
 struct LeafletMeasures
 {
@@ -75,18 +59,20 @@ struct LeafletMeasures
 LeafletMeasures MeasureLeaflet(const LeafletMesh& mesh);
 
 /// Signs that the cloud's point order is not the convention's (c·R + r, columns counter-
-/// clockwise about +z, row 0 on the annulus above the free edge).
+/// clockwise seen from the atrium, row 0 on the annulus, outside the free edge).
 struct OrderingCheck
 {
-  bool ColumnsClockwise = false; ///< the annulus runs clockwise seen from the atrium (+z)
-  bool RowsReversed = false;     ///< the "annulus" row lies below the "free edge" row
-  int Folds = 0;                 ///< neighbouring grid cells whose normals disagree (> 90°)
+  bool ColumnsClockwise = false; ///< the annulus runs clockwise about the valve frame's +z
+  bool RowsReversed = false;     ///< the "annulus" row lies closer to the valve axis than the
+                                 ///< "free edge" row
+  int Folds = 0;                 ///< neighbouring grid cells whose normals differ by > 120°
+  int Cells = 0;                 ///< grid cells checked
+  /// Where the folds are, in the cloud's columns and rows (inclusive ranges).
+  int FoldColumns[2] = { 0, 0 };
+  int FoldRows[2] = { 0, 0 };
 };
-OrderingCheck CheckOrdering(const LeafletGrid& grid);
-
-/// Unit normal and area of a planar (or nearly planar) polygon given by its corners.
-Point3 PolygonNormal(const Point3* corners, int count);
-double PolygonArea(const Point3* corners, int count);
+/// @p cloudRows is the traced cloud's row count, to name fold rows in its terms.
+OrderingCheck CheckOrdering(const LeafletGrid& grid, const ValveFrame& frame, int cloudRows);
 }
 
 #endif

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LeafletSurface.h"
 
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -83,9 +87,150 @@ bool MakePointCloud(std::vector<Point3> points, int columns, PointCloud& cloud, 
   return true;
 }
 
-bool FitLeafletSurface(const PointCloud& cloud,
+PointCloud SmoothPointCloud(const PointCloud& cloud, double smoothing)
+{
+  PointCloud smoothed = cloud;
+  const int columns = cloud.Columns;
+  const int rows = cloud.Rows;
+  if (!(smoothing > 0.0) || columns < 3 || rows < 3)
+  {
+    return smoothed;
+  }
+  const int n = columns * rows;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(n) * 9);
+  for (int k = 0; k < n; ++k)
+  {
+    entries.emplace_back(k, k, 1.0);
+  }
+  // s · DᵀD for one second difference (a, b, c) with weights (1, −2, 1).
+  auto addDifference = [&](int a, int b, int c)
+  {
+    const int ids[3] = { a, b, c };
+    const double w[3] = { 1.0, -2.0, 1.0 };
+    for (int x = 0; x < 3; ++x)
+    {
+      for (int y = 0; y < 3; ++y)
+      {
+        entries.emplace_back(ids[x], ids[y], smoothing * w[x] * w[y]);
+      }
+    }
+  };
+  for (int c = 0; c < columns; ++c)
+  {
+    for (int r = 1; r + 1 < rows; ++r)
+    {
+      addDifference(c * rows + r - 1, c * rows + r, c * rows + r + 1);
+    }
+  }
+  for (int r = 0; r < rows; ++r)
+  {
+    for (int c = 0; c < columns; ++c)
+    {
+      addDifference(((c + columns - 1) % columns) * rows + r, c * rows + r,
+                    ((c + 1) % columns) * rows + r);
+    }
+  }
+  Eigen::SparseMatrix<double> system(n, n);
+  system.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  Eigen::MatrixXd rhs(n, 3);
+  for (int k = 0; k < n; ++k)
+  {
+    rhs.row(k) = cloud.Points[static_cast<std::size_t>(k)].transpose();
+  }
+  const Eigen::MatrixXd q = solver.solve(rhs);
+  if (solver.info() == Eigen::Success && q.allFinite())
+  {
+    for (int k = 0; k < n; ++k)
+    {
+      smoothed.Points[static_cast<std::size_t>(k)] = q.row(k).transpose();
+    }
+  }
+  return smoothed;
+}
+
+namespace
+{
+/// Knot-index coordinates of @p count node columns, spaced so that each node column advances
+/// by about the same fraction of the local column length (see the header).
+std::vector<double> GradedColumnKnots(const std::vector<CubicSpline>& rows, int columns, int count)
+{
+  const int samplesPerInterval = std::max(8, (4 * count + columns - 1) / columns);
+  const int stations = samplesPerInterval * columns;
+  // A few rows, annulus and free edge included, are enough to measure lengths.
+  const int rowCount = static_cast<int>(rows.size());
+  const int probes = std::min(rowCount, 17);
+  std::vector<int> probeRows(static_cast<std::size_t>(probes));
+  for (int k = 0; k < probes; ++k)
+  {
+    probeRows[static_cast<std::size_t>(k)] =
+      probes > 1 ? static_cast<int>(std::lround(static_cast<double>(k) * (rowCount - 1) / (probes - 1))) : 0;
+  }
+  std::vector<std::vector<Point3>> at(static_cast<std::size_t>(stations + 1),
+                                      std::vector<Point3>(static_cast<std::size_t>(probes)));
+  std::vector<double> height(static_cast<std::size_t>(stations + 1), 0.0);
+  for (int m = 0; m <= stations; ++m)
+  {
+    const double t = static_cast<double>(m) / samplesPerInterval;
+    auto& column = at[static_cast<std::size_t>(m)];
+    for (int k = 0; k < probes; ++k)
+    {
+      column[static_cast<std::size_t>(k)] =
+        rows[static_cast<std::size_t>(probeRows[static_cast<std::size_t>(k)])].EvaluateAt(t);
+      if (k > 0)
+      {
+        height[static_cast<std::size_t>(m)] +=
+          (column[static_cast<std::size_t>(k)] - column[static_cast<std::size_t>(k - 1)]).norm();
+      }
+    }
+  }
+  double meanHeight = 0.0;
+  for (int m = 0; m < stations; ++m)
+  {
+    meanHeight += height[static_cast<std::size_t>(m)] / stations;
+  }
+  // Short columns are refined, but not without bound: below this floor they count as the floor.
+  const double floor = std::max(0.15 * meanHeight, 1e-12);
+  std::vector<double> cumulative(static_cast<std::size_t>(stations + 1), 0.0);
+  for (int m = 0; m < stations; ++m)
+  {
+    double advance = 0.0;
+    for (int k = 0; k < probes; ++k)
+    {
+      advance += (at[static_cast<std::size_t>(m + 1)][static_cast<std::size_t>(k)] -
+                  at[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)])
+                   .norm();
+    }
+    advance /= probes;
+    const double h =
+      std::max(0.5 * (height[static_cast<std::size_t>(m)] + height[static_cast<std::size_t>(m + 1)]), floor);
+    cumulative[static_cast<std::size_t>(m + 1)] =
+      cumulative[static_cast<std::size_t>(m)] + std::max(advance, 1e-12) / h;
+  }
+  std::vector<double> knots(static_cast<std::size_t>(count), 0.0);
+  const double total = cumulative.back();
+  int m = 0;
+  for (int j = 1; j < count; ++j)
+  {
+    const double wanted = total * j / count;
+    while (m + 1 < stations && cumulative[static_cast<std::size_t>(m + 1)] < wanted)
+    {
+      ++m;
+    }
+    const double a = cumulative[static_cast<std::size_t>(m)];
+    const double b = cumulative[static_cast<std::size_t>(m + 1)];
+    const double f = b > a ? std::clamp((wanted - a) / (b - a), 0.0, 1.0) : 0.0;
+    knots[static_cast<std::size_t>(j)] = (m + f) / samplesPerInterval;
+  }
+  return knots;
+}
+}
+
+bool FitLeafletSurface(const PointCloud& traced,
                        int circumferentialResolution,
                        int radialResolution,
+                       const SurfaceOptions& options,
                        LeafletGrid& grid,
                        std::string* error,
                        const std::function<void(double)>& progress)
@@ -99,6 +244,8 @@ bool FitLeafletSurface(const PointCloud& cloud,
     }
     return false;
   }
+  const PointCloud cloud = SmoothPointCloud(traced, options.Smoothing);
+  const bool graded = options.Placement == NodePlacement::Graded;
   const int columns = cloud.Columns;
   const int rows = cloud.Rows;
   // Step 1: radial splines, one per input column.
@@ -117,17 +264,15 @@ bool FitLeafletSurface(const PointCloud& cloud,
       }
       return false;
     }
-    radial[static_cast<std::size_t>(c)] = spline.Resample(radialResolution);
+    radial[static_cast<std::size_t>(c)] =
+      graded ? spline.ResampleByLength(radialResolution) : spline.Resample(radialResolution);
   }
   if (progress)
   {
-    progress(0.3);
+    progress(0.2);
   }
-  // Step 2: periodic circumferential splines, one per resampled row.
-  grid.Columns = circumferentialResolution;
-  grid.Rows = radialResolution;
-  grid.Nodes.assign(static_cast<std::size_t>(circumferentialResolution) * radialResolution,
-                    Point3::Zero());
+  // Step 2: periodic circumferential splines, one per node row.
+  std::vector<CubicSpline> rings(static_cast<std::size_t>(radialResolution));
   std::vector<Point3> knots(static_cast<std::size_t>(columns));
   for (int i = 0; i < radialResolution; ++i)
   {
@@ -136,7 +281,7 @@ bool FitLeafletSurface(const PointCloud& cloud,
       knots[static_cast<std::size_t>(c)] = radial[static_cast<std::size_t>(c)][i];
     }
     std::string why;
-    if (!spline.Fit(knots, CubicSpline::Ends::Periodic, &why))
+    if (!rings[static_cast<std::size_t>(i)].Fit(knots, CubicSpline::Ends::Periodic, &why))
     {
       if (error)
       {
@@ -144,14 +289,50 @@ bool FitLeafletSurface(const PointCloud& cloud,
       }
       return false;
     }
-    const std::vector<Point3> ring = spline.Resample(circumferentialResolution);
+  }
+  grid.Columns = circumferentialResolution;
+  grid.Rows = radialResolution;
+  grid.ColumnKnots.assign(static_cast<std::size_t>(circumferentialResolution), 0.0);
+  if (graded)
+  {
+    grid.ColumnKnots = GradedColumnKnots(rings, columns, circumferentialResolution);
+  }
+  else
+  {
     for (int j = 0; j < circumferentialResolution; ++j)
     {
-      grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, i))] = ring[static_cast<std::size_t>(j)];
+      grid.ColumnKnots[static_cast<std::size_t>(j)] =
+        static_cast<double>(j) * columns / circumferentialResolution;
+    }
+  }
+  if (progress)
+  {
+    progress(0.4);
+  }
+  grid.Nodes.assign(static_cast<std::size_t>(circumferentialResolution) * radialResolution,
+                    Point3::Zero());
+  for (int i = 0; i < radialResolution; ++i)
+  {
+    const CubicSpline& ring = rings[static_cast<std::size_t>(i)];
+    if (graded)
+    {
+      for (int j = 0; j < circumferentialResolution; ++j)
+      {
+        grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, i))] =
+          ring.EvaluateAt(grid.ColumnKnots[static_cast<std::size_t>(j)]);
+      }
+    }
+    else
+    {
+      const std::vector<Point3> samples = ring.Resample(circumferentialResolution);
+      for (int j = 0; j < circumferentialResolution; ++j)
+      {
+        grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, i))] = samples[static_cast<std::size_t>(j)];
+      }
     }
     if (progress && (i % 16 == 0))
     {
-      progress(0.3 + 0.7 * (i + 1) / radialResolution);
+      progress(0.4 + 0.6 * (i + 1) / radialResolution);
     }
   }
   return true;

@@ -5,13 +5,21 @@
  * nodes.
  *
  * Method (after Gade 2014, §3.3.1, with chord-length parameters):
- *  1. each input column c (R points, annulus → free edge) gets an open natural cubic spline,
- *     resampled to `RadialResolution` nodes evenly in knot-index coordinates;
- *  2. each resulting row (C points, one per column) gets a periodic cubic spline around the
- *     annulus, resampled to `CircumferentialResolution` nodes the same way.
- * Because nodes sit at even knot-index coordinates, whole refinements
- * (CircumferentialResolution = k·C, RadialResolution = m·(R−1)+1) contain every input point
- * exactly as a node.
+ *  0. optionally (Smoothing > 0) the traced grid is smoothed first: the points q minimise
+ *     Σ|q − p|² + s·(Σ|Δ²_radial q|² + Σ|Δ²_circumferential q|²), second differences taken along
+ *     the columns and periodically around the rows (a discrete tensor-product smoothing spline;
+ *     s is dimensionless, so the result scales with the valve);
+ *  1. each input column c (R points, annulus → free edge) gets an open natural cubic spline;
+ *  2. each node row gets a periodic cubic spline through one point per column.
+ * Where the nodes go:
+ *  - `NodePlacement::Graded` (default): along each column evenly in chord length; around the
+ *    annulus so that the local node spacing is proportional to the local leaflet height
+ *    (equidistribution of (mean row advance) / (column length)). Every grid cell then has about
+ *    the same width-to-height ratio, whether it sits on the tall anterior leaflet or in a
+ *    short commissure, and whether the traced columns were even or fanned.
+ *  - `NodePlacement::TracedPoints`: evenly in knot-index coordinates, as the thesis did; whole
+ *    refinements (CircumferentialResolution = k·C, RadialResolution = m·(R−1)+1) then contain
+ *    every traced point exactly as a node.
  */
 #ifndef MitralKit_LeafletSurface_h
 #define MitralKit_LeafletSurface_h
@@ -32,6 +40,8 @@ struct LeafletGrid
   int Columns = 0;
   int Rows = 0;
   std::vector<Point3> Nodes;
+  /// Knot-index coordinate of each node column in the cloud (column c of the cloud is at c).
+  std::vector<double> ColumnKnots;
 
   int NodeId(int column, int row) const { return column * this->Rows + row; }
 };
@@ -53,10 +63,26 @@ constexpr int MinimumCloudRows = 4;
 /// not finite, or when two consecutive points (along a column or a row) coincide.
 bool MakePointCloud(std::vector<Point3> points, int columns, PointCloud& cloud, std::string* error);
 
+enum class NodePlacement
+{
+  Graded,
+  TracedPoints,
+};
+
+struct SurfaceOptions
+{
+  NodePlacement Placement = NodePlacement::Graded;
+  double Smoothing = 0.0; ///< s ≥ 0 of step 0; 0 interpolates every traced point
+};
+
+/// Step 0: the smoothed cloud (a copy when @p smoothing is 0).
+PointCloud SmoothPointCloud(const PointCloud& cloud, double smoothing);
+
 /// Fits and resamples the spline surface. @p progress (may be empty) receives fractions in [0, 1].
 bool FitLeafletSurface(const PointCloud& cloud,
                        int circumferentialResolution,
                        int radialResolution,
+                       const SurfaceOptions& options,
                        LeafletGrid& grid,
                        std::string* error,
                        const std::function<void(double)>& progress = {});

@@ -13,7 +13,6 @@ namespace mitral
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 using Edge = std::pair<int, int>;
 Edge Key(int a, int b)
@@ -52,7 +51,7 @@ Point3 MeanOf(const std::vector<int>& ids, const std::vector<Point3>& nodes)
 void StartAtFreeEdge(std::vector<int>& side,
                      const std::vector<Point3>& nodes,
                      const std::vector<char>& isFreeEdge,
-                     const ValveFrame& frame)
+                     const SutureFrame& frame)
 {
   auto isFree = [&](int id)
   { return id < static_cast<int>(isFreeEdge.size()) && isFreeEdge[static_cast<std::size_t>(id)]; };
@@ -215,7 +214,7 @@ std::vector<std::vector<int>> FindCutChains(const std::vector<CutFace>& kept,
 bool MakeSutureSides(const std::vector<std::vector<int>>& chains,
                      const std::vector<Point3>& nodes,
                      const std::vector<char>& isFreeEdge,
-                     const ValveFrame& frame,
+                     const SutureFrame& frame,
                      SutureSides& sides,
                      std::string* why)
 {
@@ -280,12 +279,18 @@ bool MakeSutureSides(const std::vector<std::vector<int>>& chains,
     return fail("the cut edge is a single element edge; a suture needs two sides of at least one "
                 "edge each");
   }
-  const double region = AngleAbout(frame.RegionCentre, frame.Centre, frame.Axis, Point3::UnitX());
+  // Angles are measured from the removed region's own direction, so no world axis enters.
+  Point3 zero = frame.RegionCentre - frame.Centre;
+  zero -= zero.dot(frame.Axis) * frame.Axis;
+  if (zero.norm() <= 1e-12)
+  {
+    zero = frame.Axis.unitOrthogonal();
+  }
+  const double region = AngleAbout(frame.RegionCentre, frame.Centre, frame.Axis, zero);
   auto offset = [&](const std::vector<int>& side)
   {
-    double delta =
-      AngleAbout(MeanOf(side, nodes), frame.Centre, frame.Axis, Point3::UnitX()) - region;
-    return delta - 2.0 * Pi * std::round(delta / (2.0 * Pi));
+    double delta = AngleAbout(MeanOf(side, nodes), frame.Centre, frame.Axis, zero) - region;
+    return WrapRadians(delta);
   };
   if (offset(a) > offset(b))
   {

@@ -32,7 +32,7 @@ struct SutureSides
 
 /// The valve's frame for naming the sides: annulus centre, axis (+z) and the removed region's
 /// centre.
-struct ValveFrame
+struct SutureFrame
 {
   Point3 Centre;
   Point3 Axis;
@@ -44,7 +44,7 @@ struct ValveFrame
 bool MakeSutureSides(const std::vector<std::vector<int>>& chains,
                      const std::vector<Point3>& nodes,
                      const std::vector<char>& isFreeEdge,
-                     const ValveFrame& frame,
+                     const SutureFrame& frame,
                      SutureSides& sides,
                      std::string* why);
 

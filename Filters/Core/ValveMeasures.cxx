@@ -131,6 +131,45 @@ std::vector<double> ChordLengths(const FEModel& model, const std::vector<int>& e
 }
 }
 
+ValveLandmarks LandmarksOfModel(const FEModel& model, const std::vector<int>& annulusSet)
+{
+  if (model.HasLandmarks)
+  {
+    return model.Landmarks;
+  }
+  std::vector<Point3> annulus;
+  for (int id : annulusSet)
+  {
+    annulus.push_back(model.Nodes[static_cast<std::size_t>(id)]);
+  }
+  // Anterior annulus nodes: those of an ANTERIOR element.
+  std::vector<char> onAnterior(model.Nodes.size(), 0);
+  if (const std::vector<int>* anterior = FEModel::FindSet(model.ElementSets, "ANTERIOR"))
+  {
+    for (int e : *anterior)
+    {
+      for (int k = model.Offsets[static_cast<std::size_t>(e)]; k < model.Offsets[static_cast<std::size_t>(e) + 1]; ++k)
+      {
+        onAnterior[static_cast<std::size_t>(model.Connectivity[static_cast<std::size_t>(k)])] = 1;
+      }
+    }
+  }
+  std::vector<char> flags;
+  for (int id : annulusSet)
+  {
+    flags.push_back(onAnterior[static_cast<std::size_t>(id)]);
+  }
+  Point3 below = Point3::Zero();
+  if (const std::vector<int>* freeEdge = FEModel::FindSet(model.NodeSets, "FREE_EDGE"))
+  {
+    for (int id : *freeEdge)
+    {
+      below += model.Nodes[static_cast<std::size_t>(id)] / static_cast<double>(freeEdge->size());
+    }
+  }
+  return LandmarksFromMesh(annulus, flags, below);
+}
+
 double FindMeasure(const std::vector<ValveMeasure>& measures, const std::string& name)
 {
   for (const ValveMeasure& m : measures)
@@ -150,43 +189,56 @@ std::vector<ValveMeasure> MeasureValve(const FEModel& model)
   const std::vector<int>* annulusSet = FEModel::FindSet(model.NodeSets, "ANNULUS");
   if (annulusSet && annulusSet->size() >= 3)
   {
-    std::vector<Point3> annulus;
+    const ValveLandmarks landmarks = LandmarksOfModel(model, *annulusSet);
+    const ValveFrame& frame = landmarks.Frame;
+    // The annulus in the valve frame, ordered by angle.
+    std::vector<std::pair<double, Point3>> loop;
     for (int id : *annulusSet)
     {
-      annulus.push_back(model.Nodes[static_cast<std::size_t>(id)]);
+      const Point3 p = model.Nodes[static_cast<std::size_t>(id)];
+      loop.emplace_back(frame.AngleDegrees(p), frame.ToValve(p));
     }
-    const auto [centre, normal] = FitPlane(annulus);
-    Point3 e1 = Point3::UnitX() - Point3::UnitX().dot(normal) * normal;
-    e1.normalize();
-    const Point3 e2 = normal.cross(e1);
+    std::sort(loop.begin(), loop.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL };
     double hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-    std::vector<std::pair<double, Eigen::Vector2d>> polygon;
-    for (const Point3& p : annulus)
-    {
-      const Point3 d = p - centre;
-      const double coordinates[3] = { d.dot(e1), d.dot(e2), d.dot(normal) };
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], coordinates[k]);
-        hi[k] = std::max(hi[k], coordinates[k]);
-      }
-      polygon.emplace_back(std::atan2(coordinates[1], coordinates[0]),
-                           Eigen::Vector2d(coordinates[0], coordinates[1]));
-    }
-    std::sort(polygon.begin(),
-              polygon.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
     double twiceArea = 0.0;
-    for (std::size_t k = 0; k < polygon.size(); ++k)
+    for (std::size_t k = 0; k < loop.size(); ++k)
     {
-      const Eigen::Vector2d& a = polygon[k].second;
-      const Eigen::Vector2d& b = polygon[(k + 1) % polygon.size()].second;
+      const Point3& a = loop[k].second;
+      const Point3& b = loop[(k + 1) % loop.size()].second;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        lo[axis] = std::min(lo[axis], a[axis]);
+        hi[axis] = std::max(hi[axis], a[axis]);
+      }
       twiceArea += a.x() * b.y() - a.y() * b.x();
     }
+    // The annulus point at angle θ, interpolated between the nodes around it.
+    auto at = [&](double theta)
+    {
+      for (std::size_t k = 0; k < loop.size(); ++k)
+      {
+        const auto& a = loop[k];
+        const auto& b = loop[(k + 1) % loop.size()];
+        const double span = WrapDegrees(b.first - a.first);
+        const double along = WrapDegrees(theta - a.first);
+        if (along <= span && span < 180.0)
+        {
+          return Point3(a.second + (span > 0.0 ? along / span : 0.0) * (b.second - a.second));
+        }
+      }
+      return loop.front().second;
+    };
+    const double ap = (at(0.0) - at(180.0)).norm();
+    const double commissural =
+      (at(landmarks.CommissureAngles[0]) - at(landmarks.CommissureAngles[1])).norm();
+    const double transverse = hi[1] - lo[1];
     rows.push_back({ "AnnulusPerimeter", SetBoundaryLength(model, boundary, "ANNULUS"), "mm" });
-    rows.push_back({ "AnteroposteriorDiameter", hi[0] - lo[0], "mm" });
-    rows.push_back({ "CommissuralDiameter", hi[1] - lo[1], "mm" });
+    rows.push_back({ "AnteroposteriorDiameter", ap, "mm" });
+    rows.push_back({ "CommissuralDiameter", commissural, "mm" });
+    rows.push_back({ "SphericityIndex", transverse > 0.0 ? ap / transverse : 0.0, "" });
+    rows.push_back({ "CommissureAngle1", landmarks.CommissureAngles[0], "deg" });
+    rows.push_back({ "CommissureAngle2", landmarks.CommissureAngles[1], "deg" });
     rows.push_back({ "AnnularHeight", hi[2] - lo[2], "mm" });
     rows.push_back({ "AnnulusProjectedArea", 0.5 * std::fabs(twiceArea), "mm2" });
   }

@@ -25,3 +25,22 @@ foreach(test IN LISTS filter_tests)
     VTK::CommonDataModel VTK::CommonExecutionModel)
   add_test(NAME filters.${test} COMMAND ${test} "${PROJECT_SOURCE_DIR}/Data")
 endforeach()
+
+# The varied-valve family (Testing/ValveFamily), written once per test run, and the filter
+# tests that run on it.
+set(MITRALKIT_FAMILY_DIR "${CMAKE_BINARY_DIR}/valve_family")
+add_test(NAME family.Generate
+  COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/Testing/ValveFamily/valve_family.py"
+          --out "${MITRALKIT_FAMILY_DIR}")
+set_tests_properties(family.Generate PROPERTIES FIXTURES_SETUP valve_family)
+foreach(test IN ITEMS TestValveFamily TestRigidMotion)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE MitralKit::Filters MitralKit::Core VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::nlohmannjson)
+endforeach()
+add_test(NAME filters.TestValveFamily COMMAND TestValveFamily "${MITRALKIT_FAMILY_DIR}")
+add_test(NAME filters.TestRigidMotion
+  COMMAND TestRigidMotion "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
+set_tests_properties(filters.TestValveFamily filters.TestRigidMotion
+  PROPERTIES FIXTURES_REQUIRED valve_family)
+

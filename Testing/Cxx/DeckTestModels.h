@@ -66,8 +66,18 @@ inline FEModel ValveLike(bool resect)
   PointCloud cloud;
   MakePointCloud(valve.Cloud(36, 10), 36, cloud, nullptr);
   LeafletGrid grid;
-  FitLeafletSurface(cloud, 120, 15, grid, nullptr);
-  const LeafletMesh mesh = BuildLeafletMesh(grid, ElementShape::Triangle, 120.0);
+  SurfaceOptions options;
+  options.Placement = NodePlacement::TracedPoints;
+  FitLeafletSurface(cloud, 120, 15, options, grid, nullptr);
+  std::vector<Point3> ring;
+  Point3 below = Point3::Zero();
+  for (int j = 0; j < grid.Columns; ++j)
+  {
+    ring.push_back(grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, 0))]);
+    below += grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, grid.Rows - 1))] / grid.Columns;
+  }
+  const ValveLandmarks landmarks = LocateValveLandmarks(ring, {}, {}, below, false, 120.0);
+  const LeafletMesh mesh = BuildLeafletMesh(grid, ElementShape::Triangle, landmarks);
   const int rows = mesh.Grid.Rows, columns = mesh.Grid.Columns;
   const int c0 = 59, c1 = 61, r0 = 9, r1 = rows - 1;
   auto column = [&](int id) { return id / rows; };
@@ -118,7 +128,7 @@ inline FEModel ValveLike(bool resect)
   }
   piece.Nodes = freeEdgeIds;
   ChordaeParameters parameters;
-  parameters.PapillaryTips = EstimatePapillaryTips(annulus, freeEdge);
+  parameters.PapillaryTips = EstimatePapillaryTips(landmarks, annulus, freeEdge);
   const Chordae chordae = BuildChordae(m.Nodes, { piece }, parameters);
   m.Nodes.insert(m.Nodes.end(), chordae.NewNodes.begin(), chordae.NewNodes.end());
   const std::set<int> shellNodes(m.Connectivity.begin(), m.Connectivity.end());

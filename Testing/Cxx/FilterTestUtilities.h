@@ -19,7 +19,8 @@
 
 namespace mitraltest
 {
-/// Records the last error and warning an observed object emits (instead of printing them).
+/// Records the errors and warnings an observed object emits (instead of printing them), each
+/// kind appended in order.
 class MessageCatcher : public vtkCommand
 {
 public:
@@ -27,7 +28,7 @@ public:
   void Execute(vtkObject*, unsigned long event, void* data) override
   {
     const std::string text = data ? static_cast<const char*>(data) : "";
-    (event == vtkCommand::ErrorEvent ? this->Error : this->Warning) = text;
+    (event == vtkCommand::ErrorEvent ? this->Error : this->Warning) += text;
   }
   void Watch(vtkObject* object)
   {

@@ -189,7 +189,12 @@ void TestTipEstimate()
     annulus.push_back(valve.Surface(2.0 * Pi * k / 120, 0.0));
     freeEdge.push_back(valve.Surface(2.0 * Pi * k / 120, 1.0));
   }
-  const std::array<Point3, 2> tips = EstimatePapillaryTips(annulus, freeEdge);
+  // The analytic valve's own frame, with its commissures at θ = ±90°.
+  ValveLandmarks landmarks;
+  landmarks.CommissureAngles = { { 90.0, 270.0 } };
+  landmarks.CommissurePoints = { { valve.Surface(0.5 * Pi, 0.0), valve.Surface(1.5 * Pi, 0.0) } };
+  landmarks.Frame = MakeValveFrame(annulus, freeEdge[0], annulus[0]);
+  const std::array<Point3, 2> tips = EstimatePapillaryTips(landmarks, annulus, freeEdge);
   CHECK(tips[0].y() > 5.0 && tips[1].y() < -5.0); // muscle 1 on the +θ side
   CHECK(tips[0].x() < 0.0 && tips[1].x() < 0.0);  // shifted toward the posterior annulus
   CHECK(tips[0].z() < -20.0 && tips[1].z() < -20.0);

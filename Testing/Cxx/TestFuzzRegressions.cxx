@@ -79,7 +79,7 @@ void TestSingleEdgeCut()
 {
   const std::vector<Point3> nodes = { { 0, 0, 0 }, { 1, 0, 0 } };
   const std::vector<char> isFreeEdge = { 1, 0 };
-  const mitral::ValveFrame frame{ Point3::Zero(), Point3::UnitZ(), Point3(1, 1, 0) };
+  const mitral::SutureFrame frame{ Point3::Zero(), Point3::UnitZ(), Point3(1, 1, 0) };
   mitral::SutureSides sides;
   std::string why;
   CHECK(!mitral::MakeSutureSides({ { 0, 1 } }, nodes, isFreeEdge, frame, sides, &why));

@@ -15,6 +15,19 @@ using mitraltest::AnalyticValve;
 
 namespace
 {
+/// The frame of the grid with a fixed 120° anterior arc centred on column 0.
+ValveLandmarks FixedArcLandmarks(const LeafletGrid& grid)
+{
+  std::vector<Point3> ring;
+  Point3 below = Point3::Zero();
+  for (int j = 0; j < grid.Columns; ++j)
+  {
+    ring.push_back(grid.Nodes[grid.NodeId(j, 0)]);
+    below += grid.Nodes[grid.NodeId(j, grid.Rows - 1)] / grid.Columns;
+  }
+  return LocateValveLandmarks(ring, {}, {}, below, false, 120.0);
+}
+
 LeafletMesh Build(const AnalyticValve& valve,
                   int columns,
                   int rows,
@@ -26,8 +39,10 @@ LeafletMesh Build(const AnalyticValve& valve,
   std::string error;
   CHECK(MakePointCloud(valve.Cloud(columns, rows), columns, cloud, &error));
   LeafletGrid grid;
-  CHECK(FitLeafletSurface(cloud, around, down, grid, &error));
-  return BuildLeafletMesh(std::move(grid), shape, 120.0);
+  SurfaceOptions options;
+  options.Placement = NodePlacement::TracedPoints;
+  CHECK(FitLeafletSurface(cloud, around, down, options, grid, &error));
+  return BuildLeafletMesh(std::move(grid), shape, FixedArcLandmarks(grid));
 }
 
 void TestExactRefinement(int columns, int rows, int k, int m)
@@ -66,14 +81,25 @@ void TestAnnulusPerimeter(int columns, int rows)
 
 void TestSegmentsAndSets()
 {
-  CHECK(SegmentAtAngle(0.0, 120.0) == Segment::A2);
-  CHECK(SegmentAtAngle(30.0, 120.0) == Segment::A1);
-  CHECK(SegmentAtAngle(-30.0, 120.0) == Segment::A3);
-  CHECK(SegmentAtAngle(330.0, 120.0) == Segment::A3);
-  CHECK(SegmentAtAngle(90.0, 120.0) == Segment::P1);
-  CHECK(SegmentAtAngle(180.0, 120.0) == Segment::P2);
-  CHECK(SegmentAtAngle(270.0, 120.0) == Segment::P3);
-  CHECK(SegmentAtAngle(-100.0, 120.0) == Segment::P3);
+  ValveLandmarks symmetric;
+  symmetric.CommissureAngles = { { 60.0, 300.0 } };
+  CHECK(symmetric.SegmentAt(0.0) == Segment::A2);
+  CHECK(symmetric.SegmentAt(30.0) == Segment::A1);
+  CHECK(symmetric.SegmentAt(-30.0) == Segment::A3);
+  CHECK(symmetric.SegmentAt(330.0) == Segment::A3);
+  CHECK(symmetric.SegmentAt(90.0) == Segment::P1);
+  CHECK(symmetric.SegmentAt(180.0) == Segment::P2);
+  CHECK(symmetric.SegmentAt(270.0) == Segment::P3);
+  CHECK(symmetric.SegmentAt(-100.0) == Segment::P3);
+  // Asymmetric commissures (anterior arc 77° .. 283°, 154°): thirds of each arc.
+  ValveLandmarks wide;
+  wide.CommissureAngles = { { 77.0, 283.0 } };
+  CHECK(wide.SegmentAt(0.0) == Segment::A2);
+  CHECK(wide.SegmentAt(70.0) == Segment::A1);
+  CHECK(wide.SegmentAt(290.0) == Segment::A3);
+  CHECK(wide.SegmentAt(100.0) == Segment::P1);
+  CHECK(wide.SegmentAt(180.0) == Segment::P2);
+  CHECK(wide.SegmentAt(260.0) == Segment::P3);
 
   const LeafletMesh mesh = Build(AnalyticValve(), 36, 10, 120, 15);
   CHECK(mesh.GetNumberOfElements() == 2 * 120 * 14);
@@ -82,12 +108,27 @@ void TestSegmentsAndSets()
   {
     ++perSegment[static_cast<int>(s)];
   }
-  // 120 node columns at 3° each: the anterior 120° arc holds 40, split 13 / 14 / 13 by
-  // their centres; the posterior 240° holds 80, split 27 / 26 / 27.
-  const int columnsPerSegment[SegmentCount] = { 13, 14, 13, 27, 26, 27 };
+  // Each node column belongs to the segment at the polar angle of the middle of its annulus
+  // edge (the analytic valve is centred on the origin with column 0 on +x): 120° anterior
+  // arc centred on 0°, each leaflet's arc in thirds.
+  int columnsPerSegment[SegmentCount] = {};
+  for (int j = 0; j < 120; ++j)
+  {
+    const Point3 middle =
+      0.5 * (mesh.Grid.Nodes[mesh.Grid.NodeId(j, 0)] + mesh.Grid.Nodes[mesh.Grid.NodeId((j + 1) % 120, 0)]);
+    const double theta = WrapDegrees(std::atan2(middle.y(), middle.x()) * DegreesPerRadian);
+    const int segment = theta < 20.0 || theta >= 340.0 ? 1
+                        : theta < 60.0                 ? 0
+                        : theta < 140.0                ? 3
+                        : theta < 220.0                ? 4
+                        : theta < 300.0                ? 5
+                                                       : 2;
+    ++columnsPerSegment[segment];
+  }
   for (int s = 0; s < SegmentCount; ++s)
   {
     CHECK(perSegment[s] == 2 * 14 * columnsPerSegment[s]);
+    CHECK(columnsPerSegment[s] >= 12);
   }
   int annulus = 0;
   int freeEdge = 0;
@@ -185,7 +226,7 @@ void TestBadClouds()
   CHECK(error.find("around the annulus") != std::string::npos);
   CHECK(MakePointCloud(valve.Cloud(8, 4), 8, cloud, &error));
   LeafletGrid grid;
-  CHECK(!FitLeafletSurface(cloud, 2, 15, grid, &error));
+  CHECK(!FitLeafletSurface(cloud, 2, 15, SurfaceOptions(), grid, &error));
 }
 }
 

@@ -34,7 +34,9 @@ vtkSmartPointer<vtkUnstructuredGrid> Run(vtkDataObject* cloud,
                                          int down = 15,
                                          int columns = 36,
                                          mitraltest::MessageCatcher* catcher = nullptr,
-                                         int elementType = 0)
+                                         int elementType = 0,
+                                         int placement = vtkPointCloudToLeaflet::GRADED,
+                                         bool detectCommissures = true)
 {
   vtkNew<vtkPointCloudToLeaflet> filter;
   if (catcher)
@@ -46,6 +48,8 @@ vtkSmartPointer<vtkUnstructuredGrid> Run(vtkDataObject* cloud,
   filter->SetCircumferentialResolution(around);
   filter->SetRadialResolution(down);
   filter->SetElementType(elementType);
+  filter->SetNodePlacement(placement);
+  filter->SetCommissureDetection(detectCommissures);
   filter->Update();
   auto output = vtkSmartPointer<vtkUnstructuredGrid>::New();
   output->ShallowCopy(filter->GetOutput());
@@ -83,7 +87,21 @@ void TestSampleValve(const std::string& name)
   CHECK(CountMembers(mesh->GetPointData(), "NSET_FREE_EDGE") == 120);
   const long anterior = CountMembers(mesh->GetCellData(), "ELSET_ANTERIOR");
   const long posterior = CountMembers(mesh->GetCellData(), "ELSET_POSTERIOR");
-  CHECK(anterior == 40 * 28 && posterior == 80 * 28);
+  // The samples' commissural notches are at θ = ±90°: detected, the anterior arc is 180°.
+  vtkDataArray* commissures = mesh->GetFieldData()->GetArray("CommissureAngles");
+  CHECK(commissures && commissures->GetNumberOfValues() == 2);
+  CHECK_NEAR(commissures->GetComponent(0, 0), 90.0, 1.0);
+  CHECK_NEAR(commissures->GetComponent(1, 0), 270.0, 1.0);
+  CHECK_NEAR(FieldValue(mesh, "AnteriorArcDegrees"), 180.0, 2.0);
+  std::cout << name << ": " << anterior << " anterior and " << posterior
+            << " posterior elements\n";
+  CHECK(anterior + posterior == 3360 && anterior > 0 && posterior > 0);
+  // With detection off, AnteriorArc (120°) centred on column 0, in the cloud's index space.
+  vtkSmartPointer<vtkUnstructuredGrid> fixedArc =
+    Run(cloud, 120, 15, 36, nullptr, 0, vtkPointCloudToLeaflet::TRACED_POINTS, false);
+  CHECK(CountMembers(fixedArc->GetCellData(), "ELSET_ANTERIOR") == 40 * 28);
+  CHECK(CountMembers(fixedArc->GetCellData(), "ELSET_POSTERIOR") == 80 * 28);
+  CHECK_NEAR(FieldValue(fixedArc, "AnteriorArcDegrees"), 120.0, 1e-9);
   long segments = 0;
   for (const char* s : { "ELSET_A1", "ELSET_A2", "ELSET_A3", "ELSET_P1", "ELSET_P2", "ELSET_P3" })
   {
@@ -97,7 +115,8 @@ void TestSampleValve(const std::string& name)
   const double atDefault = WorstDistance(cloud, mesh);
   vtkSmartPointer<vtkUnstructuredGrid> fine = Run(cloud, 360, 46);
   const double atFine = WorstDistance(cloud, fine);
-  vtkSmartPointer<vtkUnstructuredGrid> exact = Run(cloud, 144, 19);
+  vtkSmartPointer<vtkUnstructuredGrid> exact =
+    Run(cloud, 144, 19, 36, nullptr, 0, vtkPointCloudToLeaflet::TRACED_POINTS);
   double atExact = 0.0;
   for (vtkIdType c = 0; c < 36; ++c)
   {
@@ -121,8 +140,10 @@ void TestSampleValve(const std::string& name)
   CHECK(atDefault < 0.1);
   CHECK(atFine < 0.01);
   CHECK(atExact < 1e-6);
-  CHECK(minAngle > 12.0);
-  CHECK(maxAspect < 4.0);
+  CHECK(minAngle >= 15.0);
+  CHECK(maxAspect <= 5.0);
+  CHECK(FieldValue(mesh, "TraceResidual") <= atDefault + 1e-9);
+  CHECK(FieldValue(mesh, "TraceResidual") >= atDefault - 1e-6);
 
   // Normals toward the ventricular side: away from the valve axis, for every element.
   double centre[3] = { 0, 0, 0 };
@@ -199,7 +220,8 @@ void TestOtherGrid()
     points->InsertNextPoint(p.data());
   }
   cloud->SetPoints(points);
-  vtkSmartPointer<vtkUnstructuredGrid> mesh = Run(cloud, 96, 23, 48);
+  vtkSmartPointer<vtkUnstructuredGrid> mesh =
+    Run(cloud, 96, 23, 48, nullptr, 0, vtkPointCloudToLeaflet::TRACED_POINTS);
   CHECK(mesh->GetNumberOfPoints() == 96 * 23);
   CHECK(mesh->GetNumberOfCells() == 2 * 96 * 22);
   CHECK(WorstDistance(cloud, mesh) < 1e-6); // 96 = 2 x 48 and 23 = 2 x 11 + 1

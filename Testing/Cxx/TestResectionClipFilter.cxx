@@ -27,12 +27,14 @@ std::string DataDir;
 
 vtkSmartPointer<vtkUnstructuredGrid> Leaflet(const std::string& name,
                                              int around = 120,
-                                             int down = 15)
+                                             int down = 15,
+                                             int placement = vtkPointCloudToLeaflet::GRADED)
 {
   vtkNew<vtkPointCloudToLeaflet> leaflet;
   leaflet->SetInputData(mitraltest::ReadCloudCsv(DataDir + "/" + name + ".csv"));
   leaflet->SetCircumferentialResolution(around);
   leaflet->SetRadialResolution(down);
+  leaflet->SetNodePlacement(placement);
   leaflet->Update();
   auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
   out->ShallowCopy(leaflet->GetOutput());
@@ -115,7 +117,9 @@ bool Inside(const std::vector<mitral::HalfSpace>& region, const Point3& x, doubl
 /// Area of the leaflet inside the region, measured independently on a very fine mesh.
 double ReferenceRemovedArea(const std::string& name, const std::vector<mitral::HalfSpace>& region)
 {
-  vtkSmartPointer<vtkUnstructuredGrid> fine = Leaflet(name, 1440, 169);
+  // A uniform fine grid: elements about 0.07 x 0.1 mm everywhere.
+  vtkSmartPointer<vtkUnstructuredGrid> fine =
+    Leaflet(name, 1440, 169, vtkPointCloudToLeaflet::TRACED_POINTS);
   double area = 0.0;
   for (vtkIdType c = 0; c < fine->GetNumberOfCells(); ++c)
   {
@@ -220,6 +224,8 @@ void CheckResection(const std::string& name,
   const double removedArea = FieldValue(out, "RemovedArea");
   const double reference = ReferenceRemovedArea(name, region);
   const double before = FieldValue(input, "LeafletArea");
+  std::cout << name << ": removed area " << removedArea << " mm2, fine-mesh reference "
+            << reference << " mm2\n";
   CHECK(std::fabs(removedArea - reference) < 0.01 * reference);
   CHECK_NEAR(
     FieldValue(out, "LeafletArea") + removedArea, before, 1e-4 * before); // snapping moves nodes

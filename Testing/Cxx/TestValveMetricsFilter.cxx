@@ -55,6 +55,11 @@ int main()
   leaflet->SetCircumferentialPoints(48);
   leaflet->SetCircumferentialResolution(96);
   leaflet->SetRadialResolution(23);
+  leaflet->SetNodePlacement(vtkPointCloudToLeaflet::TRACED_POINTS);
+  // The analytic valve's commissures are at θ = ±90° by construction (its smooth height
+  // profile has no notch there): give them as a fixed 180° arc.
+  leaflet->SetCommissureDetection(false);
+  leaflet->SetAnteriorArc(180.0);
   vtkNew<vtkChordaeGenerator> chordae;
   chordae->SetInputConnection(leaflet->GetOutputPort());
   chordae->Update();

@@ -186,9 +186,16 @@ bool AddChordae(const Shells& surface, ChordaeInput input, mitral::Chordae& chor
       annulusPoints.push_back(surface.Nodes[p]);
     }
   }
-  const auto plane = mitral::FitPlane(annulusPoints.size() >= 3 ? annulusPoints : freeEdgePoints);
+  Point3 freeEdgeCentre = Point3::Zero();
+  for (const Point3& p : freeEdgePoints)
+  {
+    freeEdgeCentre += p / static_cast<double>(freeEdgePoints.size());
+  }
+  const mitral::ValveLandmarks landmarks = mitral::LandmarksFromMesh(
+    annulusPoints.size() >= 3 ? annulusPoints : freeEdgePoints, {}, freeEdgeCentre);
   const std::vector<mitral::FreeEdgePiece> pieces = mitral::OrderFreeEdge(
-    freeEdgeNodes, edges, surface.Nodes, plane.first, plane.second, Point3::UnitX());
+    freeEdgeNodes, edges, surface.Nodes, landmarks.Frame.Origin, landmarks.Frame.Z(),
+    landmarks.Frame.X());
   std::size_t ordered = 0;
   for (const mitral::FreeEdgePiece& piece : pieces)
   {
@@ -207,7 +214,7 @@ bool AddChordae(const Shells& surface, ChordaeInput input, mitral::Chordae& chor
     {
       return false; // the filter refuses to place the tips
     }
-    input.Parameters.PapillaryTips = mitral::EstimatePapillaryTips(annulusPoints, freeEdgePoints);
+    input.Parameters.PapillaryTips = mitral::EstimatePapillaryTips(landmarks, annulusPoints, freeEdgePoints);
   }
   std::string error;
   if (!mitral::ValidateChordae(pieces, input.Parameters, &error))
@@ -454,29 +461,34 @@ bool MakeMesh(const std::vector<Point3>& points,
   Require(cloud.Columns == columns &&
             static_cast<std::size_t>(cloud.Columns) * cloud.Rows == points.size(),
           "MakePointCloud shaped the cloud wrongly");
-  mitral::LeafletGrid grid;
   double lastProgress = 0.0;
   auto progress = [&](double fraction)
   {
     Require(fraction >= lastProgress && fraction <= 1.0, "progress went backwards or past 1");
     lastProgress = fraction;
   };
-  if (!mitral::FitLeafletSurface(cloud, h.Circumferential, h.Radial, grid, &error, progress))
+  mitral::LeafletParameters parameters;
+  parameters.CircumferentialResolution = h.Circumferential;
+  parameters.RadialResolution = h.Radial;
+  parameters.Shape =
+    (h.FlagsA & QuadElements) ? mitral::ElementShape::Quad : mitral::ElementShape::Triangle;
+  parameters.AnteriorArc = h.AnteriorArc;
+  mitral::Leaflet leaflet;
+  if (!mitral::BuildLeaflet(cloud, parameters, leaflet, &error, progress))
   {
-    Require(!error.empty(), "FitLeafletSurface failed without a message");
+    Require(!error.empty(), "BuildLeaflet failed without a message");
     return false;
   }
+  const mitral::LeafletGrid& grid = leaflet.Mesh.Grid;
   Require(grid.Columns == h.Circumferential && grid.Rows == h.Radial &&
             grid.Nodes.size() == static_cast<std::size_t>(h.Circumferential) * h.Radial,
-          "FitLeafletSurface made a grid of the wrong size");
+          "BuildLeaflet made a grid of the wrong size");
   for (const Point3& node : grid.Nodes)
   {
-    Require(node.allFinite(), "FitLeafletSurface succeeded with a non-finite node");
+    Require(node.allFinite(), "BuildLeaflet succeeded with a non-finite node");
   }
-  mesh = mitral::BuildLeafletMesh(grid,
-                                  (h.FlagsA & QuadElements) ? mitral::ElementShape::Quad
-                                                            : mitral::ElementShape::Triangle,
-                                  h.AnteriorArc);
+  Require(std::isfinite(leaflet.TraceResidual), "BuildLeaflet: non-finite trace residual");
+  mesh = leaflet.Mesh;
   const auto elements = static_cast<std::size_t>(mesh.GetNumberOfElements());
   Require(mesh.Segments.size() == elements && mesh.FiberDirection.size() == elements &&
             mesh.CrossFiberDirection.size() == elements,
