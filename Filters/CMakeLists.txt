@@ -5,7 +5,9 @@ set(classes
   vtkResectionClip
   vtkAbaqusWriter
   vtkValveMetrics
-  vtkCalculixResultsReader)
+  vtkCalculixResultsReader
+  vtkSlicerMarkupsReader
+  vtkSurfaceToPointCloud)
 
 vtk_module_add_module(MitralKit::Filters
   CLASSES ${classes}

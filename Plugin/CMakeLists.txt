@@ -8,4 +8,6 @@ paraview_add_plugin(MitralKit
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ResectionClip.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/AbaqusWriter.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ValveMetrics.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/CalculixResultsReader.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/CalculixResultsReader.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SlicerMarkupsReader.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SurfaceToPointCloud.xml")

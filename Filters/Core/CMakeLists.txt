@@ -5,11 +5,13 @@ add_library(MitralKitCore STATIC
   CubicSpline.cxx
   LeafletSurface.cxx
   LeafletBuilder.cxx
+  GridRelaxation.cxx
   LeafletMesh.cxx
   MeshQuality.cxx
   AbaqusDeck.cxx CalculixDeck.cxx DeckSections.cxx DeckValidation.cxx
   ChordaeTopology.cxx
   SurfaceCut.cxx
+  AnnulusCurve.cxx SurfacePaths.cxx SurfaceColumns.cxx
   SuturePairing.cxx
   ValveMeasures.cxx
   FrdResults.cxx)

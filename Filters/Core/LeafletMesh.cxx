@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LeafletMesh.h"
 
+#include "GridRelaxation.h"
 #include "MeshQuality.h"
 
 #include <Eigen/Geometry>
@@ -11,16 +12,6 @@
 
 namespace mitral
 {
-namespace
-{
-double SmallerMinimumAngle(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
-{
-  const Point3 first[3] = { a, b, c };
-  const Point3 second[3] = { a, c, d };
-  return std::min(MinimumAngleDegrees(first, 3), MinimumAngleDegrees(second, 3));
-}
-}
-
 LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, const ValveLandmarks& landmarks)
 {
   LeafletMesh mesh;
@@ -74,7 +65,7 @@ LeafletMesh BuildLeafletMesh(LeafletGrid grid, ElementShape shape, const ValveLa
       {
         addElement({ a, b, c, d }, circumferential, segment);
       }
-      else if (SmallerMinimumAngle(pa, pb, pc, pd) >= SmallerMinimumAngle(pb, pc, pd, pa) - 1e-9)
+      else if (SplitMinimumAngle(pa, pb, pc, pd) >= SplitMinimumAngle(pb, pc, pd, pa) - 1e-9)
       {
         addElement({ a, b, c }, circumferential, segment);
         addElement({ a, c, d }, circumferential, segment);
@@ -117,48 +108,21 @@ double TraceResidual(const PointCloud& traced, const LeafletMesh& mesh)
 {
   const LeafletGrid& g = mesh.Grid;
   const int n = mesh.NodesPerElement;
-  const int perColumn = (g.Rows - 1) * (n == 3 ? 2 : 1); // elements of one node column
-  if (g.ColumnKnots.size() != static_cast<std::size_t>(g.Columns) || traced.Columns <= 0)
-  {
-    return 0.0;
-  }
-  double worst = 0.0;
-  for (int c = 0; c < traced.Columns; ++c)
-  {
-    // Node columns whose knot coordinate lies within one cloud interval of column c.
-    std::vector<int> window;
-    for (int j = 0; j < g.Columns; ++j)
+  const int perCell = n == 3 ? 2 : 1;
+  return LargestCellDistance(g, traced, [&](const Point3& p, int j, int i) {
+    double best = HUGE_VAL;
+    for (int e = (j * (g.Rows - 1) + i) * perCell; e < (j * (g.Rows - 1) + i + 1) * perCell; ++e)
     {
-      double d = std::fabs(g.ColumnKnots[static_cast<std::size_t>(j)] - c);
-      d = std::min(d, traced.Columns - d);
-      if (d <= 1.0 + 1e-9)
+      const int* ids = &mesh.Connectivity[static_cast<std::size_t>(e) * n];
+      for (int k = 1; k + 1 < n; ++k)
       {
-        window.push_back(j);
-        window.push_back((j + g.Columns - 1) % g.Columns);
+        best = std::min(best, PointTriangleDistance(p, g.Nodes[static_cast<std::size_t>(ids[0])],
+                                                    g.Nodes[static_cast<std::size_t>(ids[k])],
+                                                    g.Nodes[static_cast<std::size_t>(ids[k + 1])]));
       }
     }
-    for (int r = 0; r < traced.Rows; ++r)
-    {
-      const Point3& p = traced.Points[static_cast<std::size_t>(c * traced.Rows + r)];
-      double best = HUGE_VAL;
-      for (int j : window)
-      {
-        for (int e = j * perColumn; e < (j + 1) * perColumn; ++e)
-        {
-          const int* ids = &mesh.Connectivity[static_cast<std::size_t>(e) * n];
-          const Point3& a = g.Nodes[static_cast<std::size_t>(ids[0])];
-          for (int k = 1; k + 1 < n; ++k)
-          {
-            best = std::min(best,
-                            PointTriangleDistance(p, a, g.Nodes[static_cast<std::size_t>(ids[k])],
-                                                  g.Nodes[static_cast<std::size_t>(ids[k + 1])]));
-          }
-        }
-      }
-      worst = std::max(worst, best);
-    }
-  }
-  return worst;
+    return best;
+  });
 }
 
 OrderingCheck CheckOrdering(const LeafletGrid& g, const ValveFrame& frame, int cloudRows)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LeafletSurface.h"
 
+#include "GridRelaxation.h"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -152,6 +154,15 @@ PointCloud SmoothPointCloud(const PointCloud& cloud, double smoothing)
 
 namespace
 {
+/// Cells whose best triangulation has a smaller angle than this are relaxed, in this many sweeps.
+constexpr double RelaxationAngle = 16.0;
+constexpr int RelaxationSweeps = 8;
+
+/// Node spacing around the annulus grows as (column length)^HeightExponent: 1 would give every
+/// cell the same width-to-height ratio; 3/4 keeps most of that while the free-edge nodes, where
+/// the chordae insert, stay closer to evenly spaced.
+constexpr double HeightExponent = 0.75;
+
 /// Knot-index coordinates of @p count node columns, spaced so that each node column advances
 /// by about the same fraction of the local column length (see the header).
 std::vector<double> GradedColumnKnots(const std::vector<CubicSpline>& rows, int columns, int count)
@@ -206,7 +217,7 @@ std::vector<double> GradedColumnKnots(const std::vector<CubicSpline>& rows, int 
     const double h =
       std::max(0.5 * (height[static_cast<std::size_t>(m)] + height[static_cast<std::size_t>(m + 1)]), floor);
     cumulative[static_cast<std::size_t>(m + 1)] =
-      cumulative[static_cast<std::size_t>(m)] + std::max(advance, 1e-12) / h;
+      cumulative[static_cast<std::size_t>(m)] + std::max(advance, 1e-12) / std::pow(h, HeightExponent);
   }
   std::vector<double> knots(static_cast<std::size_t>(count), 0.0);
   const double total = cumulative.back();
@@ -225,6 +236,89 @@ std::vector<double> GradedColumnKnots(const std::vector<CubicSpline>& rows, int 
   }
   return knots;
 }
+}
+
+double LargestCellDistance(const LeafletGrid& grid,
+                           const PointCloud& cloud,
+                           const std::function<double(const Point3&, int, int)>& cellDistance)
+{
+  if (grid.ColumnKnots.size() != static_cast<std::size_t>(grid.Columns) || cloud.Columns <= 0 ||
+      cloud.Rows < 2 || grid.Rows < 2)
+  {
+    return 0.0;
+  }
+  const int cellRows = grid.Rows - 1;
+  const int rowWindow = cellRows / (cloud.Rows - 1) + 2;
+  double worst = 0.0;
+  std::vector<double> along(static_cast<std::size_t>(cloud.Rows));
+  for (int c = 0; c < cloud.Columns; ++c)
+  {
+    // Node columns whose knot coordinate lies within one cloud interval of column c, and the
+    // two around it however coarse the grid (the last at or before c, and the next).
+    std::vector<int> window;
+    int before = grid.Columns - 1;
+    for (int j = 0; j < grid.Columns; ++j)
+    {
+      const double knot = grid.ColumnKnots[static_cast<std::size_t>(j)];
+      before = knot <= c ? j : before;
+      double d = std::fabs(knot - c);
+      d = std::min(d, cloud.Columns - d);
+      if (d <= 1.0 + 1e-9)
+      {
+        window.push_back(j);
+        window.push_back((j + grid.Columns - 1) % grid.Columns);
+      }
+    }
+    window.push_back(before);
+    window.push_back((before + grid.Columns - 1) % grid.Columns);
+    window.push_back((before + 1) % grid.Columns);
+    std::sort(window.begin(), window.end());
+    window.erase(std::unique(window.begin(), window.end()), window.end());
+    // Each point's place along its column, by chord length and by index.
+    along[0] = 0.0;
+    for (int r = 1; r < cloud.Rows; ++r)
+    {
+      along[static_cast<std::size_t>(r)] =
+        along[static_cast<std::size_t>(r - 1)] +
+        (cloud.Points[static_cast<std::size_t>(c * cloud.Rows + r)] -
+         cloud.Points[static_cast<std::size_t>(c * cloud.Rows + r - 1)])
+          .norm();
+    }
+    for (int r = 0; r < cloud.Rows; ++r)
+    {
+      const double byLength = along.back() > 0.0 ? along[static_cast<std::size_t>(r)] / along.back() : 0.0;
+      const double byIndex = static_cast<double>(r) / (cloud.Rows - 1);
+      const int first = std::max(0, static_cast<int>(std::floor(std::min(byLength, byIndex) * cellRows)) - rowWindow);
+      const int last = std::min(cellRows - 1, static_cast<int>(std::ceil(std::max(byLength, byIndex) * cellRows)) + rowWindow);
+      const Point3& p = cloud.Points[static_cast<std::size_t>(c * cloud.Rows + r)];
+      double best = HUGE_VAL;
+      for (int j : window)
+      {
+        for (int i = first; i <= last; ++i)
+        {
+          best = std::min(best, cellDistance(p, j, i));
+        }
+      }
+      if (std::isfinite(best))
+      {
+        worst = std::max(worst, best);
+      }
+    }
+  }
+  return worst;
+}
+
+double GridResidual(const LeafletGrid& grid, const PointCloud& cloud)
+{
+  return LargestCellDistance(grid, cloud, [&](const Point3& p, int j, int i) {
+    const int next = (j + 1) % grid.Columns;
+    const Point3& a = grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, i))];
+    const Point3& b = grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, i + 1))];
+    const Point3& q = grid.Nodes[static_cast<std::size_t>(grid.NodeId(next, i + 1))];
+    const Point3& d = grid.Nodes[static_cast<std::size_t>(grid.NodeId(next, i))];
+    return std::min({ PointTriangleDistance(p, a, b, q), PointTriangleDistance(p, a, q, d),
+                      PointTriangleDistance(p, a, b, d), PointTriangleDistance(p, b, q, d) });
+  });
 }
 
 bool FitLeafletSurface(const PointCloud& traced,
@@ -332,8 +426,57 @@ bool FitLeafletSurface(const PointCloud& traced,
     }
     if (progress && (i % 16 == 0))
     {
-      progress(0.4 + 0.6 * (i + 1) / radialResolution);
+      progress(0.4 + 0.5 * (i + 1) / radialResolution);
     }
+  }
+  if (graded)
+  {
+    // A light optimisation where cells are still poorly shaped (see GridRelaxation.h).
+    std::vector<CubicSpline> columnSplines(static_cast<std::size_t>(columns));
+    for (int c = 0; c < columns; ++c)
+    {
+      std::vector<Point3> column(cloud.Points.begin() + c * rows, cloud.Points.begin() + (c + 1) * rows);
+      columnSplines[static_cast<std::size_t>(c)].Fit(column, CubicSpline::Ends::Natural);
+    }
+    std::vector<Point3> across(static_cast<std::size_t>(columns));
+    CubicSpline ring;
+    const SurfaceMap surface = [&](double t, double s)
+    {
+      for (int c = 0; c < columns; ++c)
+      {
+        const CubicSpline& column = columnSplines[static_cast<std::size_t>(c)];
+        across[static_cast<std::size_t>(c)] = column.EvaluateAtLength(s * column.GetChordLength());
+      }
+      ring.Fit(across, CubicSpline::Ends::Periodic);
+      return ring.EvaluateAt(t);
+    };
+    std::vector<double> t(grid.Nodes.size());
+    std::vector<double> fraction(grid.Nodes.size());
+    for (int j = 0; j < circumferentialResolution; ++j)
+    {
+      for (int i = 0; i < radialResolution; ++i)
+      {
+        t[static_cast<std::size_t>(grid.NodeId(j, i))] = grid.ColumnKnots[static_cast<std::size_t>(j)];
+        fraction[static_cast<std::size_t>(grid.NodeId(j, i))] =
+          static_cast<double>(i) / (radialResolution - 1);
+      }
+    }
+    // Relaxing may pull nodes off a sharp feature (a tall, narrow scallop): keep it only if the
+    // facets stay as close to the traced points as before, within 0.05 mm.
+    if (WorstCellAngle(grid) < RelaxationAngle)
+    {
+      const LeafletGrid unrelaxed = grid;
+      const double residualBefore = GridResidual(grid, cloud);
+      if (RelaxGrid(grid, t, fraction, columns, surface, RelaxationAngle, RelaxationSweeps) > 0 &&
+          GridResidual(grid, cloud) > residualBefore + 0.05)
+      {
+        grid = unrelaxed;
+      }
+    }
+  }
+  if (progress)
+  {
+    progress(1.0);
   }
   return true;
 }

@@ -78,6 +78,16 @@ struct SurfaceOptions
 /// Step 0: the smoothed cloud (a copy when @p smoothing is 0).
 PointCloud SmoothPointCloud(const PointCloud& cloud, double smoothing);
 
+/// Largest, over the points of @p cloud, of the smallest @p cellDistance(point, j, i) among the
+/// grid cells (j, i) around the point's own place (the node columns within one cloud interval
+/// of its column, the rows around its place along the column).
+double LargestCellDistance(const LeafletGrid& grid,
+                           const PointCloud& cloud,
+                           const std::function<double(const Point3&, int, int)>& cellDistance);
+
+/// Largest distance from a point of @p cloud to the grid's cells (either triangulation).
+double GridResidual(const LeafletGrid& grid, const PointCloud& cloud);
+
 /// Fits and resamples the spline surface. @p progress (may be empty) receives fractions in [0, 1].
 bool FitLeafletSurface(const PointCloud& cloud,
                        int circumferentialResolution,

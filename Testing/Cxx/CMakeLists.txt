@@ -5,7 +5,8 @@ set(core_tests
   TestAbaqusDeck
   TestChordaeTopology
   TestFrdResults
-  TestFuzzRegressions)
+  TestFuzzRegressions
+  TestSurfaceColumns)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)
@@ -44,3 +45,15 @@ add_test(NAME filters.TestRigidMotion
 set_tests_properties(filters.TestValveFamily filters.TestRigidMotion
   PROPERTIES FIXTURES_REQUIRED valve_family)
 
+# Import from 3D Slicer: the markups reader and SurfaceToPointCloud write and read .mrk.json, STL
+# and legacy VTK files in their own scratch folder.
+set(import_tests
+  TestSlicerMarkupsReader
+  TestSurfaceToPointCloudFilter)
+foreach(test IN LISTS import_tests)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE MitralKit::Filters MitralKit::Core VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOGeometry VTK::IOLegacy)
+  add_test(NAME filters.${test}
+    COMMAND ${test} "${PROJECT_SOURCE_DIR}/Data" "${CMAKE_CURRENT_BINARY_DIR}/${test}.files")
+endforeach()

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Inputs the fuzz target (Testing/Fuzz) found to break the core, reduced to plain calls. The
 // fuzz inputs themselves are kept in Testing/Fuzz/corpus/regression_*.
+#include "AnalyticValve.h"
 #include "FrdResults.h"
+#include "LeafletBuilder.h"
 #include "SurfaceCut.h"
 #include "SuturePairing.h"
 #include "TestHarness.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -170,8 +173,27 @@ void TestOutOfRangeFrdId()
 }
 }
 
+/// A grid much coarser than the cloud (3 node columns for 36 traced ones): some traced columns
+/// had no node column within one interval, and the trace residual came out infinite.
+void TestCoarseGridResidual()
+{
+  mitral::PointCloud cloud;
+  CHECK(mitral::MakePointCloud(mitraltest::AnalyticValve().Cloud(36, 10), 36, cloud, nullptr));
+  for (const int around : { 3, 5, 7 })
+  {
+    mitral::LeafletParameters parameters;
+    parameters.CircumferentialResolution = around;
+    parameters.RadialResolution = 2;
+    mitral::Leaflet leaflet;
+    std::string error;
+    CHECK(mitral::BuildLeaflet(cloud, parameters, leaflet, &error));
+    CHECK(std::isfinite(leaflet.TraceResidual) && leaflet.TraceResidual > 0.0);
+  }
+}
+
 int main()
 {
+  TestCoarseGridResidual();
   TestSplitSliverFace();
   TestSingleEdgeCut();
   TestBranchingCutChains();

@@ -277,6 +277,49 @@ void TestBadInput()
   vtkNew<vtkTable> emptyTable;
   runBad(emptyTable, 36, "empty");
 
+  // Flat leaflet heights (a cone: every column as long as the next): no commissure can be
+  // told from the data, so a warning says so and AnteriorArc takes over.
+  {
+    vtkNew<vtkPolyData> cone;
+    vtkNew<vtkPoints> points;
+    for (int c = 0; c < 36; ++c)
+    {
+      const double theta = 2.0 * 3.14159265358979 * c / 36.0;
+      for (int r = 0; r < 10; ++r)
+      {
+        const double radius = 15.0 - 0.6 * r;
+        points->InsertNextPoint(radius * std::cos(theta), radius * std::sin(theta), -1.5 * r);
+      }
+    }
+    cone->SetPoints(points);
+    catcher->Clear();
+    vtkSmartPointer<vtkUnstructuredGrid> flat = Run(cone, 120, 15, 36, catcher);
+    CHECK(flat->GetNumberOfCells() == 3360);
+    CHECK(catcher->WarningHas("No commissures could be located from the data"));
+    CHECK(catcher->WarningHas("AnteriorArc = 120"));
+    CHECK_NEAR(FieldValue(flat, "AnteriorArcDegrees"), 120.0, 1e-9);
+    vtkDataArray* angles = flat->GetFieldData()->GetArray("CommissureAngles");
+    CHECK(angles && std::fabs(angles->GetComponent(0, 0) - 60.0) < 1e-9 &&
+          std::fabs(angles->GetComponent(1, 0) - 300.0) < 1e-9);
+    CHECK(catcher->Error.empty());
+  }
+
+  // Smoothing must be 0 or more; an unknown NodePlacement is refused and reported.
+  {
+    vtkNew<vtkPointCloudToLeaflet> filter;
+    catcher->Clear();
+    catcher->Watch(filter);
+    filter->SetInputData(valve);
+    filter->SetSmoothing(-1.0);
+    filter->Update();
+    CHECK(filter->GetOutput()->GetNumberOfCells() == 0);
+    CHECK(catcher->ErrorHas("Smoothing is -1"));
+    catcher->Clear();
+    filter->SetNodePlacement(7);
+    CHECK(catcher->ErrorHas("NodePlacement 7 is not one of"));
+    CHECK(filter->GetNodePlacement() == vtkPointCloudToLeaflet::GRADED);
+  }
+
   // A cloud in metres still meshes, with a warning about the units.
   auto metres = copy(valve);
   for (vtkIdType k = 0; k < metres->GetNumberOfPoints(); ++k)

@@ -22,6 +22,7 @@
 #include "DeckOptions.h"
 #include "FEModel.h"
 #include "FrdResults.h"
+#include "LeafletBuilder.h"
 #include "LeafletMesh.h"
 #include "LeafletSurface.h"
 #include "MeshQuality.h"

@@ -103,3 +103,6 @@ add_test(NAME decks.AllReadByMeshio COMMAND /usr/bin/python3 "${here}/CheckAllDe
 set_tests_properties(decks.AllReadByMeshio PROPERTIES
   DEPENDS "pvbatch.Demo;mpi.DistributedDeck;mpi.Cohort2Ranks;ccx.WriteSampleDecks;ccx.ResultsReader"
   PASS_REGULAR_EXPRESSION "PASSED" TIMEOUT 300)
+
+# Import from 3D Slicer: .mrk.json through OpenDataFile, STL + annulus -> cloud -> leaflet.
+mitral_python_test(pvpython.SlicerImport COMMAND "${PVPYTHON}" "${here}/TestSlicerImportPvpython.py")

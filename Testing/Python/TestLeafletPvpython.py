@@ -31,7 +31,24 @@ def main():
         via_points = fetch(PointCloudToLeaflet(Input=points))
         check(via_points.GetPoint(1234) == mesh.GetPoint(1234), "table and point input differ")
 
+    # The valve frame and the commissures, found from the data (the samples' notches at +-90 deg).
     cloud = CSVReader(FileName=[mitraltest.sample("normal_valve")])
+    mesh = fetch(PointCloudToLeaflet(Input=cloud))
+    frame = mesh.GetFieldData().GetArray("ValveFrame")
+    check(frame is not None and frame.GetNumberOfValues() == 16, "ValveFrame field data")
+    angles = mesh.GetFieldData().GetArray("CommissureAngles")
+    check(abs(angles.GetValue(0) - 90.0) < 1.0 and abs(angles.GetValue(1) - 270.0) < 1.0,
+          "commissures at %.2f / %.2f deg" % (angles.GetValue(0), angles.GetValue(1)))
+    fixed = fetch(PointCloudToLeaflet(Input=cloud, CommissureDetection=0, AnteriorArc=140.0))
+    check(abs(field(fixed, "AnteriorArcDegrees") - 140.0) < 1e-9, "AnteriorArc with detection off")
+    smoothed = fetch(PointCloudToLeaflet(Input=cloud, Smoothing=1.0))
+    check(0.0 < field(smoothed, "TraceResidual") < 1.0,
+          "smoothed trace residual %.3f mm" % field(smoothed, "TraceResidual"))
+    check(field(mesh, "TraceResidual") < 0.1, "interpolated trace residual")
+    print("commissures %.2f / %.2f deg, residual %.4f mm (Smoothing 0), %.4f mm (Smoothing 1)" % (
+        angles.GetValue(0), angles.GetValue(1), field(mesh, "TraceResidual"),
+        field(smoothed, "TraceResidual")))
+
     quads = fetch(PointCloudToLeaflet(Input=cloud, ElementType="Quad", CircumferentialResolution=72,
                                       RadialResolution=10))
     check(quads.GetNumberOfCells() == 72 * 9 and quads.GetCellType(0) == 9, "quad mesh")
@@ -48,7 +65,8 @@ def main():
                 handle.write("%.9f,%.9f,%.9f\n" % tuple(p))
         big = CSVReader(FileName=[path])
         mesh = fetch(PointCloudToLeaflet(Input=big, CircumferentialPoints=48,
-                                         CircumferentialResolution=96, RadialResolution=23))
+                                         CircumferentialResolution=96, RadialResolution=23,
+                                         NodePlacement="TracedPoints"))
         check(mesh.GetNumberOfPoints() == 96 * 23, "48x12 node count")
         worst = max(
             sum((a - b) ** 2 for a, b in zip(mesh.GetPoint(2 * c * 23 + 2 * r), points[c * 12 + r])) ** 0.5

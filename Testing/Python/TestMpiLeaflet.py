@@ -19,7 +19,37 @@ def main():
     check(info.GetNumberOfPoints() == 1800, "distributed leaflet has %d nodes" % info.GetNumberOfPoints())
     check(info.GetNumberOfCells() == 3360, "distributed leaflet has %d elements" % info.GetNumberOfCells())
     mesh = mitraltest.fetch(leaflet)
-    check(abs(mitraltest.field(mesh, "AnnulusPerimeter") - 101.1506) < 1e-3, "perimeter")
+    # The same filter run serially, in this process, on the same cloud.
+    serial = serial_leaflet(mitraltest.sample("p2_prolapse"))
+    check(mesh.GetNumberOfPoints() == serial.GetNumberOfPoints(), "node count differs from serial")
+    for name in ("AnnulusPerimeter", "FreeEdgePerimeter", "LeafletArea", "MinimumAngle",
+                 "AnteriorArcDegrees", "TraceResidual"):
+        a, b = mitraltest.field(mesh, name), mitraltest.field(serial, name)
+        check(abs(a - b) <= 1e-9 * max(1.0, abs(b)), "%s: 2 ranks %.12g, serial %.12g" % (name, a, b))
+    worst = max(sum((x - y) ** 2 for x, y in zip(mesh.GetPoint(k), serial.GetPoint(k))) ** 0.5
+                for k in range(serial.GetNumberOfPoints()))
+    check(worst < 1e-9, "nodes differ from the serial run by %g mm" % worst)
+
+
+def serial_leaflet(csv):
+    """vtkPointCloudToLeaflet as plain Python VTK, outside ParaView's pipeline."""
+    sys.path.insert(0, os.path.join(os.path.dirname(mitraltest.PLUGIN), "..", "..", "..", "python"))
+    from mitralkit import MitralKitFilters
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    with open(csv) as handle:
+        next(handle)
+        for line in handle:
+            if line.strip():
+                points.InsertNextPoint(*[float(v) for v in line.split(",")])
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    leaflet = MitralKitFilters.vtkPointCloudToLeaflet()
+    leaflet.SetInputData(cloud)
+    leaflet.Update()
+    return leaflet.GetOutput()
 
 
 mitraltest.run(main)

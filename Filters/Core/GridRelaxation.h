@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file GridRelaxation.h
+ * @brief A light optimisation of a structured leaflet grid where its cells are poorly shaped.
+ *
+ * Where the traced surface changes quickly around the annulus (a prolapsing scallop, a cleft),
+ * rows placed evenly along each column can run nearly along the columns, making slivers. Around
+ * every cell whose best triangulation has a smallest angle below the target, the interior nodes
+ * (the annulus and free-edge rows stay where they are) are moved toward the mean of their four
+ * neighbours and put back on the surface through its parameters (one Gauss–Newton step per
+ * sweep, relaxed by one half), each node kept between its neighbours in both parameters so that
+ * no cell inverts. The result is kept only if the worst cell improved.
+ */
+#ifndef MitralKit_GridRelaxation_h
+#define MitralKit_GridRelaxation_h
+
+#include "LeafletSurface.h"
+
+#include <functional>
+#include <vector>
+
+namespace mitral
+{
+/// Point of the surface at circumferential parameter t (periodic with period @p period) and
+/// radial fraction s in [0, 1].
+using SurfaceMap = std::function<Point3(double t, double s)>;
+
+/// Smallest angle (degrees) of the triangles (a, b, c) and (a, c, d) of the quad a b c d.
+double SplitMinimumAngle(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
+
+/// Smallest angle (degrees) of cell (j, i) of @p grid split along its better diagonal.
+double CellMinimumAngle(const LeafletGrid& grid, int j, int i);
+
+/// Smallest CellMinimumAngle over the grid.
+double WorstCellAngle(const LeafletGrid& grid);
+
+/// Relaxes the grid as described above. @p t and @p s hold each node's parameters (index
+/// NodeId) and are updated with it. Returns the number of nodes moved (0 when every cell is at
+/// least @p targetAngle, or when relaxing did not help).
+int RelaxGrid(LeafletGrid& grid,
+              std::vector<double>& t,
+              std::vector<double>& s,
+              double period,
+              const SurfaceMap& surface,
+              double targetAngle,
+              int sweeps = 8);
+}
+
+#endif
