@@ -126,10 +126,10 @@ ValveLandmarks LandmarksOf(vtkDataSet* mesh)
   {
     for (int k = 0; k < 2; ++k)
     {
-      landmarks.CommissurePoints[static_cast<std::size_t>(k)] = NearestAtAngle(
+      landmarks.CommissurePoints[static_cast<std::size_t>(k)] = LoopPointAtAngle(
         landmarks.Frame, annulus, landmarks.CommissureAngles[static_cast<std::size_t>(k)]);
     }
-    landmarks.AnteriorMidpoint = NearestAtAngle(landmarks.Frame, annulus, 0.0);
+    landmarks.AnteriorMidpoint = LoopPointAtAngle(landmarks.Frame, annulus, 0.0);
     return landmarks;
   }
   // Anterior annulus nodes: those of an anterior element.

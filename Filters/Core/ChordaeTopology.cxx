@@ -276,10 +276,11 @@ std::array<Point3, 2> EstimatePapillaryTips(const ValveLandmarks& landmarks,
       }
     }
     const Point3 above = centre + inward * (0.6 * radius * side - 0.3 * posteriorRadius * e1);
-    // The free-edge nodes this tip serves: those nearer its commissure's direction (nodes on
-    // the dividing plane, as on a symmetric valve, serve both, whatever the pose).
+    // The free-edge nodes this tip serves: those nearer its commissure's direction. Nodes on
+    // the dividing plane, as on a symmetric valve, serve both whatever the pose: "on" allows
+    // for the frame's own rounding (about 1e-9 of the valve's size) with a wide margin.
     const Point3 split = side - toward[static_cast<std::size_t>(1 - k)];
-    const double onPlane = 1e-9 * (1.0 + posteriorRadius);
+    const double onPlane = 1e-6 * (1.0 + posteriorRadius);
     std::vector<Point3> served;
     for (const Point3& p : freeEdge)
     {

@@ -428,7 +428,7 @@ ValveLandmarks LandmarksFromMesh(const std::vector<Point3>& annulus,
     landmarks.FallbackReason = "the annulus has no single anterior arc";
     for (int k = 0; k < 2; ++k)
     {
-      landmarks.CommissurePoints[static_cast<std::size_t>(k)] = NearestAtAngle(
+      landmarks.CommissurePoints[static_cast<std::size_t>(k)] = LoopPointAtAngle(
         landmarks.Frame, annulus, landmarks.CommissureAngles[static_cast<std::size_t>(k)]);
     }
   }
@@ -449,5 +449,32 @@ Point3 NearestAtAngle(const ValveFrame& frame, const std::vector<Point3>& points
     }
   }
   return best;
+}
+
+Point3 LoopPointAtAngle(const ValveFrame& frame, const std::vector<Point3>& points, double degrees)
+{
+  if (points.empty())
+  {
+    return frame.Origin;
+  }
+  std::vector<std::pair<double, Point3>> loop;
+  loop.reserve(points.size());
+  for (const Point3& p : points)
+  {
+    loop.emplace_back(frame.AngleDegrees(p), p);
+  }
+  std::sort(loop.begin(), loop.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    const auto& a = loop[k];
+    const auto& b = loop[(k + 1) % loop.size()];
+    const double span = WrapDegrees(b.first - a.first);
+    const double along = WrapDegrees(degrees - a.first);
+    if (along <= span && span < 180.0)
+    {
+      return a.second + (span > 0.0 ? along / span : 0.0) * (b.second - a.second);
+    }
+  }
+  return NearestAtAngle(frame, points, degrees);
 }
 }

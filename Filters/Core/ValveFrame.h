@@ -130,6 +130,11 @@ ValveLandmarks LandmarksFromMesh(const std::vector<Point3>& annulus,
 
 /// Of @p points, the one whose valve-frame angle is nearest @p degrees.
 Point3 NearestAtAngle(const ValveFrame& frame, const std::vector<Point3>& points, double degrees);
+
+/// The point at valve-frame angle @p degrees on the loop through @p points (in any order: they
+/// are ordered by angle), interpolated between the two points around that angle. Unlike the
+/// nearest point it does not jump between two nodes equally near, as on a symmetric valve.
+Point3 LoopPointAtAngle(const ValveFrame& frame, const std::vector<Point3>& points, double degrees);
 }
 
 #endif

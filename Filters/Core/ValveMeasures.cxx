@@ -213,22 +213,12 @@ std::vector<ValveMeasure> MeasureValve(const FEModel& model)
       }
       twiceArea += a.x() * b.y() - a.y() * b.x();
     }
-    // The annulus point at angle θ, interpolated between the nodes around it.
-    auto at = [&](double theta)
+    std::vector<Point3> annulus;
+    for (int id : *annulusSet)
     {
-      for (std::size_t k = 0; k < loop.size(); ++k)
-      {
-        const auto& a = loop[k];
-        const auto& b = loop[(k + 1) % loop.size()];
-        const double span = WrapDegrees(b.first - a.first);
-        const double along = WrapDegrees(theta - a.first);
-        if (along <= span && span < 180.0)
-        {
-          return Point3(a.second + (span > 0.0 ? along / span : 0.0) * (b.second - a.second));
-        }
-      }
-      return loop.front().second;
-    };
+      annulus.push_back(model.Nodes[static_cast<std::size_t>(id)]);
+    }
+    auto at = [&](double theta) { return LoopPointAtAngle(frame, annulus, theta); };
     const double ap = (at(0.0) - at(180.0)).norm();
     const double commissural =
       (at(landmarks.CommissureAngles[0]) - at(landmarks.CommissureAngles[1])).norm();

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The whole chain is invariant under a rigid motion of the cloud: three poses of three valves
-// (the samples and asymmetric members of the valve family) give rigidly moved nodes and
-// papillary tips, the same commissure angles and the same ValveMetrics rows.
+// (the samples, with an A2 resection whose wedge moves with them, and an asymmetric and a
+// closed member of the valve family) give rigidly moved nodes and papillary tips, the same
+// commissure angles and the same ValveMetrics rows.
 #include "FilterTestUtilities.h"
 #include "TestHarness.h"
 #include "ValveFamily.h"
+
+#include "Geometry.h"
 #include "vtkChordaeGenerator.h"
 #include "vtkPointCloudToLeaflet.h"
+#include "vtkResectionClip.h"
 #include "vtkValveMetrics.h"
 
 #include "vtkDoubleArray.h"
@@ -31,13 +35,38 @@ struct Chain
   std::map<std::string, double> Metrics;
 };
 
-Chain Run(vtkPolyData* cloud, int columns)
+/// Leaflet → (A2 triangular resection with the wedge moved by @p pose) → chordae → metrics.
+Chain Run(vtkPolyData* cloud, int columns, bool resect, const Eigen::Isometry3d& pose)
 {
   vtkNew<vtkPointCloudToLeaflet> leaflet;
   leaflet->SetInputData(cloud);
   leaflet->SetCircumferentialPoints(columns);
+  vtkNew<vtkResectionClip> clip;
+  clip->SetInputConnection(leaflet->GetOutputPort());
+  clip->SetTechniqueToTriangular();
+  {
+    // The default wedge (made for the samples, given in their valve frame), turned 4 degrees
+    // about the valve axis and moved off the A2 meridian so that no plane passes exactly
+    // through a node, then moved with the valve.
+    vtkNew<vtkResectionClip> defaults;
+    Eigen::Vector3d o1, n1, o2, n2;
+    defaults->GetPlane1Origin(o1.data());
+    defaults->GetPlane1Normal(n1.data());
+    defaults->GetPlane2Origin(o2.data());
+    defaults->GetPlane2Normal(n2.data());
+    const Eigen::AngleAxisd turn(4.0 * mitral::Pi / 180.0, Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d shift(0.0, 0.37, 0.0);
+    o1 = pose * (turn * o1 + shift);
+    o2 = pose * (turn * o2 + shift);
+    n1 = pose.linear() * (turn * n1);
+    n2 = pose.linear() * (turn * n2);
+    clip->SetPlane1Origin(o1.data());
+    clip->SetPlane1Normal(n1.data());
+    clip->SetPlane2Origin(o2.data());
+    clip->SetPlane2Normal(n2.data());
+  }
   vtkNew<vtkChordaeGenerator> chordae;
-  chordae->SetInputConnection(leaflet->GetOutputPort());
+  chordae->SetInputConnection(resect ? clip->GetOutputPort() : leaflet->GetOutputPort());
   vtkNew<vtkValveMetrics> metrics;
   metrics->SetInputConnection(chordae->GetOutputPort());
   metrics->Update();
@@ -70,9 +99,9 @@ vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* cloud, const Eigen::Isometry3d& 
   return moved;
 }
 
-void CheckPose(const std::string& name, vtkPolyData* cloud, int columns, int seed)
+void CheckPose(const std::string& name, vtkPolyData* cloud, int columns, bool resect, int seed)
 {
-  const Chain reference = Run(cloud, columns);
+  const Chain reference = Run(cloud, columns, resect, Eigen::Isometry3d::Identity());
   CHECK(reference.Valve->GetNumberOfPoints() > 0);
   CHECK(!reference.Metrics.empty());
   // A pose from the seed: rotation about a tilted axis and a translation of up to ~100 mm.
@@ -81,7 +110,15 @@ void CheckPose(const std::string& name, vtkPolyData* cloud, int columns, int see
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.rotate(Eigen::AngleAxisd(0.9 + 1.7 * seed, axis));
   pose.pretranslate(Eigen::Vector3d(40.0 * std::cos(a), -60.0 + 25.0 * seed, 80.0 * std::sin(a)));
-  const Chain moved = Run(Moved(cloud, pose), columns);
+  const Chain moved = Run(Moved(cloud, pose), columns, resect, pose);
+  if (resect)
+  {
+    CHECK(reference.Metrics.count("CutEdge1Length") && reference.Metrics.count("CutEdge2Length"));
+    std::cout << "  cut edges " << reference.Metrics.at("CutEdge1Length") << " / "
+              << reference.Metrics.at("CutEdge2Length") << " mm, moved "
+              << moved.Metrics.at("CutEdge1Length") << " / " << moved.Metrics.at("CutEdge2Length")
+              << " mm\n";
+  }
 
   // Nodes (leaflet and chordae alike) move rigidly.
   CHECK(moved.Valve->GetNumberOfPoints() == reference.Valve->GetNumberOfPoints());
@@ -141,9 +178,11 @@ int main(int argc, char* argv[])
   {
     std::string Path;
     int Columns;
+    bool Resect;
   };
-  std::vector<Case> cases = { { dataDir + "/normal_valve.csv", 36 },
-                              { dataDir + "/p2_prolapse.csv", 36 } };
+  // The samples also go through an A2 triangular resection, its wedge moved with the valve.
+  std::vector<Case> cases = { { dataDir + "/normal_valve.csv", 36, true },
+                              { dataDir + "/p2_prolapse.csv", 36, true } };
   // From the family: the member with the most asymmetric commissures, and a closed valve.
   const std::vector<mitraltest::FamilyValve> family = mitraltest::ReadFamily(familyDir);
   CHECK(!family.empty());
@@ -167,7 +206,7 @@ int main(int argc, char* argv[])
   {
     if (valve)
     {
-      cases.push_back({ valve->Csv, valve->Columns });
+      cases.push_back({ valve->Csv, valve->Columns, false });
     }
   }
   CHECK(cases.size() == 4);
@@ -177,7 +216,7 @@ int main(int argc, char* argv[])
     CHECK(cloud->GetNumberOfPoints() > 0);
     for (int seed = 0; seed < 3; ++seed)
     {
-      CheckPose(c.Path, cloud, c.Columns, seed);
+      CheckPose(c.Path, cloud, c.Columns, c.Resect, seed);
     }
   }
   return mitraltest::Finish("TestRigidMotion");
