@@ -18,6 +18,9 @@ constexpr int SmoothingSamples = 5;      ///< path lengths are averaged over ±5
 constexpr double LongPathFraction = 0.9; ///< column 0: the arc of paths this close to the longest
 constexpr double ValleyRiseFraction = 0.05; ///< a valley's depth, of the mean annulus radius
 constexpr double TraceStepFraction = 0.03;  ///< valley-tracing step, of the mean annulus radius
+/// Boundary edges farther than this (of the mean annulus radius) from the annulus curve are the
+/// free edge.
+constexpr double FreeEdgeFraction = 0.1;
 
 bool Fail(std::string* error, const std::string& message)
 {
@@ -44,6 +47,109 @@ std::string Degrees(double radians)
   return out.str();
 }
 
+/// Distance from @p p to the closed annulus loop.
+double DistanceToLoop(const AnnulusCurve& annulus, const Point3& p)
+{
+  double nearest = std::numeric_limits<double>::infinity();
+  const std::size_t n = annulus.Loop.size();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    nearest = std::min(nearest, SegmentDistance(p, annulus.Loop[k], annulus.Loop[(k + 1) % n]));
+  }
+  return nearest;
+}
+
+/// A free-edge chain: boundary nodes in order along the boundary, and whether it closes.
+struct Chain
+{
+  std::vector<Point3> Points;
+  bool Closed = false;
+};
+
+/// The surface's free edge: its boundary edges that lie away from the annulus curve (farther than
+/// FreeEdgeFraction of the mean radius), chained in order along the boundary.
+std::vector<Chain> FreeEdgeChains(const SurfaceMesh& mesh, const AnnulusCurve& annulus)
+{
+  const double tolerance = FreeEdgeFraction * annulus.MeanRadius;
+  const std::vector<Point3>& nodes = mesh.GetNodes();
+  std::vector<std::vector<int>> neighbours(nodes.size());
+  for (int e : mesh.GetBoundaryEdges())
+  {
+    const auto& edge = mesh.GetEdges()[static_cast<std::size_t>(e)];
+    const Point3& a = nodes[static_cast<std::size_t>(edge[0])];
+    const Point3& b = nodes[static_cast<std::size_t>(edge[1])];
+    if (DistanceToLoop(annulus, 0.5 * (a + b)) > tolerance)
+    {
+      neighbours[static_cast<std::size_t>(edge[0])].push_back(edge[1]);
+      neighbours[static_cast<std::size_t>(edge[1])].push_back(edge[0]);
+    }
+  }
+  std::vector<Chain> chains;
+  std::vector<bool> used(nodes.size(), false);
+  // Open chains start at a node with one free-edge neighbour; what is left are closed loops.
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (std::size_t v = 0; v < nodes.size(); ++v)
+    {
+      const std::size_t degree = neighbours[v].size();
+      if (used[v] || degree == 0 || (pass == 0 && degree != 1))
+      {
+        continue;
+      }
+      Chain chain;
+      int previous = -1;
+      int current = static_cast<int>(v);
+      while (current >= 0 && !used[static_cast<std::size_t>(current)])
+      {
+        used[static_cast<std::size_t>(current)] = true;
+        chain.Points.push_back(nodes[static_cast<std::size_t>(current)]);
+        int next = -1;
+        for (int w : neighbours[static_cast<std::size_t>(current)])
+        {
+          if (w != previous && !used[static_cast<std::size_t>(w)])
+          {
+            next = w;
+            break;
+          }
+        }
+        previous = current;
+        current = next;
+      }
+      chain.Closed = pass == 1;
+      if (chain.Points.size() >= 2)
+      {
+        chains.push_back(std::move(chain));
+      }
+    }
+  }
+  return chains;
+}
+
+/// Distance from @p p to an open polyline, and the arc length of its nearest point.
+double PolylineDistance(const std::vector<Point3>& line, const Point3& p, double* at = nullptr)
+{
+  double best = std::numeric_limits<double>::infinity();
+  double length = 0.0;
+  for (std::size_t k = 0; k + 1 < line.size(); ++k)
+  {
+    const Point3 ab = line[k + 1] - line[k];
+    const double piece = ab.norm();
+    const double t =
+      piece > 0.0 ? std::clamp((p - line[k]).dot(ab) / (piece * piece), 0.0, 1.0) : 0.0;
+    const double d = (line[k] + t * ab - p).norm();
+    if (d < best)
+    {
+      best = d;
+      if (at)
+      {
+        *at = length + t * piece;
+      }
+    }
+    length += piece;
+  }
+  return best;
+}
+
 /// The paths of one valve: planes through the axis, and planes toward a point of the
 /// coaptation line once it is known.
 class ColumnSolver
@@ -52,8 +158,13 @@ public:
   ColumnSolver(const SurfaceMesh& mesh, const AnnulusCurve& annulus)
     : Valve(annulus)
     , Cutter(mesh, annulus.Normal, annulus.Centre, ValleyRiseFraction * annulus.MeanRadius)
+    , FreeEdge(FreeEdgeChains(mesh, annulus))
   {
   }
+
+  /// Whether the surface has a free edge (boundary away from the annulus): the leaflets end
+  /// there, and no valley is looked for.
+  bool HasFreeEdge() const { return !this->FreeEdge.empty(); }
 
   /// The path in the plane through the axis at @p theta (not found when the annulus has no
   /// point there or the plane misses the surface boundary).
@@ -65,7 +176,7 @@ public:
       return SurfacePath();
     }
     const Point3 normal = this->Valve.Normal.cross(this->Valve.Direction(theta)).normalized();
-    return this->Cutter.Follow(this->Valve.Centre, normal, *start, true);
+    return this->Cutter.Follow(this->Valve.Centre, normal, *start, !this->HasFreeEdge());
   }
 
   /// The path at @p theta toward its point of the coaptation line; @p miss is how far it passes
@@ -84,13 +195,26 @@ public:
       return SurfacePath();
     }
     const Point3 target = this->Target(theta, matched);
+    if (this->OwnFreeEdge && !matched)
+    {
+      // The other leaflet ends on its own free edge, beside the line.
+      return this->AxisPath(theta);
+    }
     const Point3 normal = this->Valve.Normal.cross(target - *start);
     if (normal.norm() < 1e-9 * this->Valve.MeanRadius)
     {
       return this->AxisPath(theta);
     }
     SurfacePath path = this->Cutter.Follow(*start, normal.normalized(), *start, false);
-    if (path.Found)
+    if (path.Found && this->OwnFreeEdge && path.End == ColumnEnd::FreeEdge &&
+        this->OnFreeEdge(path.Points.back()) &&
+        (path.Points.back() - target).norm() <= FreeEdgeFraction * this->Valve.MeanRadius)
+    {
+      // The column reaches its leaflet's free edge at its end: it ends there. (A cut that
+      // passes a commissure's tip and reaches the free edge elsewhere is cut short below.)
+      miss = (path.Points.back() - target).norm();
+    }
+    else if (path.Found)
     {
       const Point3 last = path.Points.back();
       miss = TruncateAt(path.Points, target);
@@ -98,6 +222,13 @@ public:
           (path.Points.back() - last).norm() > 1e-3 * this->Valve.MeanRadius)
       {
         path.End = ColumnEnd::Coaptation; // cut short at the line, where the leaflets meet
+      }
+      if (this->OwnFreeEdge && miss > 1e-6 * this->Valve.MeanRadius)
+      {
+        // The cut passes beside its end on the free edge (next to a commissure's tip, where the
+        // sheet curls): the column goes on straight from its closest approach to that end.
+        path.Points.push_back(target);
+        path.End = ColumnEnd::FreeEdge;
       }
     }
     return path;
@@ -167,7 +298,22 @@ public:
     }
     const long valleys = std::count(kinds.begin(), kinds.end(), ColumnEnd::Coaptation);
     std::vector<Point3> line;
-    if (2 * valleys <= static_cast<long>(kinds.size()))
+    const SurfacePath& middlePath =
+      paths[static_cast<std::size_t>((runStart + runLength / 2) % n)];
+    if (this->HasFreeEdge() && middlePath.Found && middlePath.End == ColumnEnd::FreeEdge)
+    {
+      // The leaflets end at a free edge (a single sheet, or leaflets that only lie close): the
+      // line is the free edge of the leaflet that covers the axis, where its middle path ends.
+      line = this->CoveringFreeEdge(middlePath.Points.back(),
+                                    2.0 * Pi * (runStart + runLength) / n,
+                                    2.0 * Pi * runStart / n);
+      this->OwnFreeEdge = !line.empty();
+    }
+    if (!line.empty())
+    {
+      // Found above.
+    }
+    else if (2 * valleys <= static_cast<long>(kinds.size()))
     {
       // Separate or joined surfaces: the direct paths end on the coaptation line itself, and
       // the commissures lie where the paths start to cross the axis.
@@ -230,6 +376,82 @@ public:
   const std::vector<Point3>& GetLine() const { return this->Line; }
 
 private:
+  /// Whether @p p lies on the free edge.
+  bool OnFreeEdge(const Point3& p) const
+  {
+    for (const Chain& chain : this->FreeEdge)
+    {
+      if (PolylineDistance(chain.Points, p) < 1e-6 * this->Valve.MeanRadius)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// The free edge of the leaflet whose middle path ends at @p end, from the commissure nearer
+  /// the angle @p first to the one nearer @p second: the free-edge chain through @p end, and on
+  /// a closed chain (one sheet, both leaflets' free edges joined at the commissures) its arc
+  /// through @p end between the chain's two points farthest apart.
+  std::vector<Point3> CoveringFreeEdge(const Point3& end, double first, double second) const
+  {
+    const Chain* nearest = nullptr;
+    double distance = std::numeric_limits<double>::infinity();
+    for (const Chain& chain : this->FreeEdge)
+    {
+      std::vector<Point3> points = chain.Points;
+      if (chain.Closed)
+      {
+        points.push_back(points.front());
+      }
+      const double d = PolylineDistance(points, end);
+      if (d < distance)
+      {
+        distance = d;
+        nearest = &chain;
+      }
+    }
+    if (!nearest || !nearest->Closed || distance > 1e-6 * this->Valve.MeanRadius)
+    {
+      return std::vector<Point3>();
+    }
+    // Only a closed free edge (one sheet) is taken; leaflets whose free edges run into the
+    // annulus end on each other's ends as before.
+    std::vector<Point3> line = nearest->Points;
+    {
+      const std::size_t count = line.size();
+      std::size_t a = 0;
+      std::size_t b = 0;
+      double widest = -1.0;
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        for (std::size_t j = i + 1; j < count; ++j)
+        {
+          const double d = (line[i] - line[j]).squaredNorm();
+          if (d > widest)
+          {
+            widest = d;
+            a = i;
+            b = j;
+          }
+        }
+      }
+      std::vector<Point3> inner(line.begin() + static_cast<long>(a),
+                                line.begin() + static_cast<long>(b) + 1);
+      std::vector<Point3> outer(line.begin() + static_cast<long>(b), line.end());
+      outer.insert(outer.end(), line.begin(), line.begin() + static_cast<long>(a) + 1);
+      line = PolylineDistance(inner, end) <= PolylineDistance(outer, end) ? inner : outer;
+    }
+    const auto gap = [this](const Point3& p, double theta)
+    { return std::fabs(std::remainder(this->Valve.AngleOf(p) - theta, 2.0 * Pi)); };
+    if (gap(line.front(), first) + gap(line.back(), second) >
+        gap(line.back(), first) + gap(line.front(), second))
+    {
+      std::reverse(line.begin(), line.end());
+    }
+    return line;
+  }
+
   bool CrossesAxis(double theta)
   {
     const SurfacePath path = this->AxisPath(theta);
@@ -345,6 +567,8 @@ private:
 
   const AnnulusCurve& Valve;
   PlaneCutter Cutter;
+  std::vector<Chain> FreeEdge;
+  bool OwnFreeEdge = false; ///< the line is the covering leaflet's own free edge
   std::vector<Point3> Line; ///< from the commissure at the crossing arc's end to its start
   double LineLength = 0.0;
   double FirstCommissure = 0.0;  ///< angle of Line.front()

@@ -26,7 +26,13 @@
  *     valley (one surface in which the leaflets merge), by tracing the valley from its deepest
  *     point in both directions, each step the lowest point of a cross-section perpendicular to
  *     it, until it meets the annulus or flattens out (it is then extended straight to the
- *     annulus). Its ends on the annulus are the commissures. Every column then ends on the line:
+ *     annulus). When the surface is one sheet whose free edge is a closed loop (boundary edges
+ *     farther than 10 % of the mean radius from the annulus), the leaflets end there even where
+ *     the other leaflet lies 1 mm away: no valley is looked for, the line is the covering
+ *     leaflet's own arc of the loop between its two points farthest apart (the commissures'
+ *     tips), the other leaflet's columns are its planes through the axis, and a covering column
+ *     whose cut passes beside its end goes on straight to it. Its ends on the annulus are the
+ *     commissures. Every column then ends on the line:
  *     a column of the other leaflet where its plane through the axis meets the line, a column of
  *     the leaflet that covers the axis at the point matched in order along the line (linearly
  *     in angle between the commissures); each is cut by the plane that contains n, its annulus

@@ -57,3 +57,13 @@ foreach(test IN LISTS import_tests)
   add_test(NAME filters.${test}
     COMMAND ${test} "${PROJECT_SOURCE_DIR}/Data" "${CMAKE_CURRENT_BINARY_DIR}/${test}.files")
 endforeach()
+
+# SurfaceToPointCloud on the varied-valve family: mesh, surface and annulus, cloud, mesh again.
+add_executable(TestSurfaceImportFamily TestSurfaceImportFamily.cxx)
+target_link_libraries(TestSurfaceImportFamily PRIVATE MitralKit::Filters MitralKit::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeometry
+  VTK::nlohmannjson)
+add_test(NAME filters.TestSurfaceImportFamily
+  COMMAND TestSurfaceImportFamily "${MITRALKIT_FAMILY_DIR}"
+          "${CMAKE_CURRENT_BINARY_DIR}/TestSurfaceImportFamily.files")
+set_tests_properties(filters.TestSurfaceImportFamily PROPERTIES FIXTURES_REQUIRED valve_family)
