@@ -13,6 +13,10 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include "vtkStaticCellLocator.h"
+
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -90,6 +94,25 @@ inline long CountMembers(vtkDataSetAttributes* attributes, const char* name)
     count += array->GetComponent(k, 0) == 1.0;
   }
   return array ? count : -1;
+}
+
+/// Largest distance from the points of @p from to the surface @p to.
+inline double WorstDistance(vtkDataSet* from, vtkDataSet* to)
+{
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(to);
+  locator->BuildLocator();
+  double worst = 0.0;
+  for (vtkIdType k = 0; k < from->GetNumberOfPoints(); ++k)
+  {
+    double closest[3];
+    double distance2 = 0.0;
+    vtkIdType cell = -1;
+    int sub = 0;
+    locator->FindClosestPoint(from->GetPoint(k), closest, cell, sub, distance2);
+    worst = std::max(worst, std::sqrt(distance2));
+  }
+  return worst;
 }
 
 inline double FieldValue(vtkDataSet* data, const char* name)

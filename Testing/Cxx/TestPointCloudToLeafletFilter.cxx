@@ -56,24 +56,7 @@ vtkSmartPointer<vtkUnstructuredGrid> Run(vtkDataObject* cloud,
   return output;
 }
 
-/// Largest distance from an input point to the output surface.
-double WorstDistance(vtkPolyData* cloud, vtkUnstructuredGrid* surface)
-{
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(surface);
-  locator->BuildLocator();
-  double worst = 0.0;
-  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
-  {
-    double closest[3];
-    double distance2 = 0.0;
-    vtkIdType cell = -1;
-    int sub = 0;
-    locator->FindClosestPoint(cloud->GetPoint(k), closest, cell, sub, distance2);
-    worst = std::max(worst, std::sqrt(distance2));
-  }
-  return worst;
-}
+using mitraltest::WorstDistance;
 
 void TestSampleValve(const std::string& name)
 {

@@ -68,24 +68,7 @@ void Expect(const std::string& valve, const std::string& check, bool ok)
 
 std::string Scratch;
 
-/// Largest distance from the points of @p from to the surface @p to.
-double WorstDistance(vtkDataSet* from, vtkDataSet* to)
-{
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(to);
-  locator->BuildLocator();
-  double worst = 0.0;
-  for (vtkIdType k = 0; k < from->GetNumberOfPoints(); ++k)
-  {
-    double closest[3];
-    double distance2 = 0.0;
-    vtkIdType cell = -1;
-    int sub = 0;
-    locator->FindClosestPoint(from->GetPoint(k), closest, cell, sub, distance2);
-    worst = std::max(worst, std::sqrt(distance2));
-  }
-  return worst;
-}
+using mitraltest::WorstDistance;
 
 vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkDataObject* cloud,
                                           int columns,
