@@ -82,7 +82,7 @@ public:
 
   ///@{
   /// Weight of the smoothing of the traced grid (dimensionless, ≥ 0). 0 (default) interpolates
-  /// every traced point; 0.5–5 remove tracing noise and small folds.
+  /// every traced point; 0.1–1 remove tracing noise and small folds.
   vtkSetMacro(Smoothing, double);
   vtkGetMacro(Smoothing, double);
   ///@}

@@ -96,7 +96,7 @@
         <Documentation>
           Weight of the smoothing of the traced grid before the splines (dimensionless: the
           squared second differences along columns and rows against the squared distances to the
-          traced points). 0 interpolates every traced point exactly, as the thesis did; 0.5 to 5
+          traced points). 0 interpolates every traced point exactly, as the thesis did; 0.1 to 1
           remove tracing noise and the small folds it makes near the free edge. TraceResidual
           (field data) reports the largest distance from a traced point to the surface.
         </Documentation>
@@ -109,9 +109,10 @@
         </EnumerationDomain>
         <Documentation>
           Where the nodes go on the spline surface. Graded (default): evenly along each column,
-          and around the annulus in proportion to the local leaflet height, so that every element
-          has about the same shape on the tall anterior leaflet and in the short commissures, on
-          evenly or unevenly traced columns. TracedPoints: evenly in the cloud's index space, as
+          and around the annulus with a spacing that grows with the local leaflet height (as its
+          3/4 power), so that elements keep about the same shape on the tall anterior leaflet and
+          in the short commissures, on evenly or unevenly traced columns; cells still poorly
+          shaped are relaxed on the surface. TracedPoints: evenly in the cloud's index space, as
           the thesis did; whole refinements then keep every traced point as a node.
         </Documentation>
       </IntVectorProperty>

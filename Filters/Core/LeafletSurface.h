@@ -13,10 +13,11 @@
  *  2. each node row gets a periodic cubic spline through one point per column.
  * Where the nodes go:
  *  - `NodePlacement::Graded` (default): along each column evenly in chord length; around the
- *    annulus so that the local node spacing is proportional to the local leaflet height
- *    (equidistribution of (mean row advance) / (column length)). Every grid cell then has about
- *    the same width-to-height ratio, whether it sits on the tall anterior leaflet or in a
- *    short commissure, and whether the traced columns were even or fanned.
+ *    annulus so that the local node spacing grows with the local leaflet height h as h^(3/4)
+ *    (equidistribution of (mean row advance) / h^(3/4)). Every grid cell then has about the same
+ *    width-to-height ratio, whether it sits on the tall anterior leaflet or in a short
+ *    commissure, and whether the traced columns were even or fanned; cells still poorly shaped
+ *    are relaxed (GridRelaxation.h).
  *  - `NodePlacement::TracedPoints`: evenly in knot-index coordinates, as the thesis did; whole
  *    refinements (CircumferentialResolution = k·C, RadialResolution = m·(R−1)+1) then contain
  *    every traced point exactly as a node.
