@@ -338,23 +338,8 @@ ValveLandmarks LocateValveLandmarks(const std::vector<Point3>& ring,
   landmarks.AnteriorMidpoint = ring[0];
   for (int k = 0; k < 2; ++k)
   {
-    // The ring point at that angle, interpolated between the two ring points around it.
-    const double wanted = landmarks.CommissureAngles[static_cast<std::size_t>(k)];
-    const auto m = static_cast<int>(ring.size());
-    Point3 found = NearestAtAngle(provisional, ring, wanted);
-    for (int j = 0; j < m; ++j)
-    {
-      const double a = provisional.AngleDegrees(ring[static_cast<std::size_t>(j)]);
-      const double span =
-        WrapDegrees(provisional.AngleDegrees(ring[static_cast<std::size_t>((j + 1) % m)]) - a);
-      const double along = WrapDegrees(wanted - a);
-      if (span > 0.0 && span < 180.0 && along <= span)
-      {
-        found = LoopPoint(ring, j + along / span);
-        break;
-      }
-    }
-    landmarks.CommissurePoints[static_cast<std::size_t>(k)] = found;
+    landmarks.CommissurePoints[static_cast<std::size_t>(k)] = LoopPointAtAngle(
+      provisional, ring, landmarks.CommissureAngles[static_cast<std::size_t>(k)]);
   }
   return landmarks;
 }
@@ -391,6 +376,26 @@ bool LandmarksFromAnnulusArcs(const std::vector<Point3>& annulus,
   FinishLandmarks(annulus, ventricularPoint, lateral, medial, landmarks);
   landmarks.CommissuresDetected = true;
   return true;
+}
+
+namespace
+{
+/// Of @p points, the one whose valve-frame angle is nearest @p degrees.
+Point3 NearestAtAngle(const ValveFrame& frame, const std::vector<Point3>& points, double degrees)
+{
+  Point3 best = points.empty() ? frame.Origin : points[0];
+  double gap = HUGE_VAL;
+  for (const Point3& p : points)
+  {
+    const double d = std::fabs(WrapDegrees(frame.AngleDegrees(p) - degrees + 180.0) - 180.0);
+    if (d < gap)
+    {
+      gap = d;
+      best = p;
+    }
+  }
+  return best;
+}
 }
 
 ValveLandmarks LandmarksFromMesh(const std::vector<Point3>& annulus,
@@ -435,21 +440,6 @@ ValveLandmarks LandmarksFromMesh(const std::vector<Point3>& annulus,
   return landmarks;
 }
 
-Point3 NearestAtAngle(const ValveFrame& frame, const std::vector<Point3>& points, double degrees)
-{
-  Point3 best = points.empty() ? frame.Origin : points[0];
-  double gap = HUGE_VAL;
-  for (const Point3& p : points)
-  {
-    const double d = std::fabs(WrapDegrees(frame.AngleDegrees(p) - degrees + 180.0) - 180.0);
-    if (d < gap)
-    {
-      gap = d;
-      best = p;
-    }
-  }
-  return best;
-}
 
 Point3 LoopPointAtAngle(const ValveFrame& frame, const std::vector<Point3>& points, double degrees)
 {

@@ -128,9 +128,6 @@ ValveLandmarks LandmarksFromMesh(const std::vector<Point3>& annulus,
                                  const std::vector<char>& anterior,
                                  const Point3& ventricularPoint);
 
-/// Of @p points, the one whose valve-frame angle is nearest @p degrees.
-Point3 NearestAtAngle(const ValveFrame& frame, const std::vector<Point3>& points, double degrees);
-
 /// The point at valve-frame angle @p degrees on the loop through @p points (in any order: they
 /// are ordered by angle), interpolated between the two points around that angle. Unlike the
 /// nearest point it does not jump between two nodes equally near, as on a symmetric valve.
