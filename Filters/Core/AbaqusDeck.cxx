@@ -263,12 +263,16 @@ void WriteFungMaterial(std::ostream& out,
       << ", A3 = " << Number(f.A3) << ", mapped to c = C, b1111 = A1, b2222 = A2, b1122 = A3,\n"
       << "** b1212 = " << Number(o.FungShearFraction) << " min(A1, A2) (no shear data), b3333 = "
       << "b1313 = b2323 = " << Number(o.FungOutOfPlaneFraction) << " min(A1, A2), b1133 = b2233 "
-      << "= 0,\n** D = 2 / (" << Number(o.BulkToShearRatio) << " mu). Data-line order used "
-      << "(unverified against the Abaqus manual):\n"
-      << "** c, b1111, b1122, b2222, b1133, b2233, b3333, b1212 / b1313, b2323, D\n"
+      << "= 0,\n** D = 2 / (" << Number(o.BulkToShearRatio) << " mu). The orthotropic Q sums each "
+      << "shear constant over both\n** orders, b1212 (E12^2 + E21^2) = 2 b1212 E12^2; the thesis "
+      << "law has no shear term.\n"
+      << "** Data lines b-first: b1111, b1122, b2222, b1133, b2233, b3333, b1212, b1313 / b2323, c, "
+      << "D,\n** the order of two independent public writers and readers of Abaqus input (no copy "
+      << "of\n** the manual's own list was found). Written in the keyword form of Abaqus 6.14; newer "
+      << "releases\n** spell it DEFINITION=FUNG-ORTHOTROPIC.\n"
       << "*ANISOTROPIC HYPERELASTIC, FUNG-ORTHOTROPIC\n"
-      << Numbers({ f.C, f.A1, f.A3, f.A2, 0, 0, outOfPlane, shear }) << "\n"
-      << Numbers({ outOfPlane, outOfPlane, d }) << "\n";
+      << Numbers({ f.A1, f.A3, f.A2, 0, 0, outOfPlane, shear, outOfPlane }) << "\n"
+      << Numbers({ outOfPlane, f.C, d }) << "\n";
 }
 
 void WriteMassAndDamping(std::ostream& out, const DeckOptions& o)

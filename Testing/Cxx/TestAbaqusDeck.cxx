@@ -95,6 +95,54 @@ void TestGoldenDecks()
   CompareToGolden(Deck(mitraltest::TinyValve(), options), "tiny_valve_calculix.inp");
 }
 
+/// The Fung law's data lines in the order public Abaqus writers and readers use: the nine b
+/// constants first (b1111, b1122, b2222, b1133, b2233, b3333, b1212, b1313 / b2323), then c and D.
+void TestFungDataLineOrder()
+{
+  DeckOptions options;
+  options.AnteriorFung = { 0.007, 210.0, 110.0, 30.0 };
+  const std::vector<std::string> lines = Lines(Deck(mitraltest::TinyValve(), options));
+  std::size_t keyword = 0;
+  while (keyword < lines.size() && lines[keyword] != "*ANISOTROPIC HYPERELASTIC, FUNG-ORTHOTROPIC")
+  {
+    ++keyword;
+  }
+  CHECK(keyword + 2 < lines.size());
+  if (keyword + 2 >= lines.size())
+  {
+    return;
+  }
+  const auto values = [](const std::string& line) {
+    std::vector<double> numbers;
+    std::istringstream in(line);
+    for (std::string item; std::getline(in, item, ',');)
+    {
+      numbers.push_back(std::stod(item));
+    }
+    return numbers;
+  };
+  const std::vector<double> first = values(lines[keyword + 1]);
+  const std::vector<double> second = values(lines[keyword + 2]);
+  CHECK(first.size() == 8 && second.size() == 3);
+  if (first.size() != 8 || second.size() != 3)
+  {
+    return;
+  }
+  const double small = 110.0;
+  CHECK_NEAR(first[0], 210.0, 0.0);                                    // b1111 = A1
+  CHECK_NEAR(first[1], 30.0, 0.0);                                     // b1122 = A3
+  CHECK_NEAR(first[2], 110.0, 0.0);                                    // b2222 = A2
+  CHECK_NEAR(first[3], 0.0, 0.0);                                      // b1133
+  CHECK_NEAR(first[4], 0.0, 0.0);                                      // b2233
+  CHECK_NEAR(first[5], options.FungOutOfPlaneFraction * small, 1e-12); // b3333
+  CHECK_NEAR(first[6], options.FungShearFraction * small, 1e-12);      // b1212
+  CHECK_NEAR(first[7], options.FungOutOfPlaneFraction * small, 1e-12); // b1313
+  CHECK_NEAR(second[0], options.FungOutOfPlaneFraction * small, 1e-12); // b2323
+  CHECK_NEAR(second[1], 0.007, 0.0);                                    // c = C
+  const double mu = 0.007 * (210.0 + 110.0 + 2.0 * 30.0) / 12.0;
+  CHECK_NEAR(second[2], 2.0 / (options.BulkToShearRatio * mu), 1e-12); // D
+}
+
 void TestNumbers()
 {
   CHECK(deck::Number(0.0) == "0.");
@@ -449,6 +497,7 @@ int main(int argc, char* argv[])
     outputFolder = argv[2];
   }
   TestNumbers();
+  TestFungDataLineOrder();
   TestGoldenDecks();
   TestSectionPlan();
   TestBadInput();
