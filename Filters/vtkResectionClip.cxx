@@ -6,6 +6,7 @@
 #include "MeshQuality.h"
 #include "MitralArrays.h"
 #include "MitralParallel.h"
+#include "ResectionPresets.h"
 #include "SurfaceCut.h"
 #include "SuturePairing.h"
 
@@ -167,10 +168,72 @@ vtkResectionClip::vtkResectionClip()
   this->SetNumberOfOutputPorts(2);
 }
 
+void vtkResectionClip::SetTechnique(int technique)
+{
+  if (technique != QUADRANGULAR && technique != TRIANGULAR)
+  {
+    vtkErrorMacro(<< "Technique " << technique
+                  << " is not one of 0 (Quadrangular) and 1 (Triangular); it stays "
+                  << this->Technique << ".");
+    return;
+  }
+  if (technique != this->Technique)
+  {
+    this->Technique = technique;
+    this->Modified();
+  }
+}
+
 int vtkResectionClip::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
   return 1;
+}
+
+void vtkResectionClip::SetSegment(int segment)
+{
+  if (segment < CUSTOM || segment > SEGMENT_P3)
+  {
+    vtkErrorMacro(<< "Segment " << segment << " is neither 0 (custom box or planes) nor 1-6 (A1, "
+                  << "A2, A3, P1, P2, P3); kept " << this->Segment << ".");
+    return;
+  }
+  if (segment != this->Segment)
+  {
+    this->Segment = segment;
+    this->Modified();
+  }
+}
+
+std::vector<mitral::HalfSpace> vtkResectionClip::SegmentRegion(vtkPointSet* input,
+                                                               std::ostringstream& bad) const
+{
+  std::vector<Point3> annulus, freeEdge;
+  vtkDataArray* annulusSet = input->GetPointData()->GetArray("NSET_ANNULUS");
+  vtkDataArray* freeEdgeSet = input->GetPointData()->GetArray("NSET_FREE_EDGE");
+  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+  {
+    if (annulusSet && annulusSet->GetTuple1(p) != 0.0)
+    {
+      annulus.push_back(ToPoint(input->GetPoint(p)));
+    }
+    if (freeEdgeSet && freeEdgeSet->GetTuple1(p) != 0.0)
+    {
+      freeEdge.push_back(ToPoint(input->GetPoint(p)));
+    }
+  }
+  const auto segment = static_cast<mitral::Segment>(this->Segment - SEGMENT_A1);
+  mitral::SegmentResection placed;
+  std::string error;
+  if (!mitral::PlaceSegmentResection(mitral::LandmarksOf(input), annulus, freeEdge, segment,
+        this->Technique == TRIANGULAR ? mitral::ResectionShape::Triangular
+                                      : mitral::ResectionShape::Quadrangular,
+        this->SegmentWidth, placed, &error))
+  {
+    bad << "the " << mitral::SegmentName(segment) << " preset cannot be placed: " << error;
+    return {};
+  }
+  return placed.Region;
 }
 
 int vtkResectionClip::RequestData(vtkInformation*,
@@ -204,7 +267,11 @@ int vtkResectionClip::RequestData(vtkInformation*,
   std::ostringstream bad;
   auto finite = [](const double v[3])
   { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
-  if (this->Technique == QUADRANGULAR)
+  if (this->Segment != CUSTOM)
+  {
+    region = this->SegmentRegion(input, bad);
+  }
+  else if (this->Technique == QUADRANGULAR)
   {
     if (!finite(this->BoxCenter) || !finite(this->BoxSize) || !finite(this->BoxRotation))
     {
@@ -313,7 +380,6 @@ int vtkResectionClip::RequestData(vtkInformation*,
 
   // Suture sides and pairs.
   vtkPointData* inPD = input->GetPointData();
-  vtkDataArray* freeEdgeSet = inPD->GetArray("NSET_FREE_EDGE");
   vtkDataArray* annulusSet = inPD->GetArray("NSET_ANNULUS");
   std::vector<Point3> annulusNodes;
   for (vtkIdType p = 0; p < inPoints; ++p)
@@ -605,4 +671,7 @@ void vtkResectionClip::PrintSelf(ostream& os, vtkIndent indent)
   print("Plane2Origin", this->Plane2Origin);
   print("Plane2Normal", this->Plane2Normal);
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
+  static const char* const segments[] = { "custom", "A1", "A2", "A3", "P1", "P2", "P3" };
+  os << indent << "Segment: " << segments[this->Segment] << "\n";
+  os << indent << "SegmentWidth: " << this->SegmentWidth << " mm\n";
 }

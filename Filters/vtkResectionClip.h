@@ -25,12 +25,32 @@
 #include "MitralKitFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <iosfwd>
+#include <vector>
+
+class vtkPointSet;
+namespace mitral
+{
+struct HalfSpace;
+}
+
 class MITRALKITFILTERS_EXPORT vtkResectionClip : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkResectionClip* New();
   vtkTypeMacro(vtkResectionClip, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Segments
+  {
+    CUSTOM = 0, ///< the box or planes as set
+    SEGMENT_A1 = 1,
+    SEGMENT_A2,
+    SEGMENT_A3,
+    SEGMENT_P1,
+    SEGMENT_P2,
+    SEGMENT_P3,
+  };
 
   enum Techniques
   {
@@ -39,8 +59,9 @@ public:
   };
 
   ///@{
-  /// QUADRANGULAR (default, box) or TRIANGULAR (two planes).
-  vtkSetClampMacro(Technique, int, QUADRANGULAR, TRIANGULAR);
+  /// QUADRANGULAR (default, box) or TRIANGULAR (two planes). An out-of-range value is
+  /// reported and ignored.
+  void SetTechnique(int technique);
   vtkGetMacro(Technique, int);
   void SetTechniqueToQuadrangular() { this->SetTechnique(QUADRANGULAR); }
   void SetTechniqueToTriangular() { this->SetTechnique(TRIANGULAR); }
@@ -69,6 +90,19 @@ public:
   ///@}
 
   ///@{
+  /// Segment preset: 0 (CUSTOM, default) cuts with the box or planes above; 1-6 (A1 ... P3)
+  /// places the box (quadrangular) or wedge (triangular) on that Carpentier segment in the valve
+  /// frame (mitral::PlaceSegmentResection), and the box and plane properties are not used.
+  /// Another value is reported and ignored.
+  void SetSegment(int segment);
+  vtkGetMacro(Segment, int);
+  /// Width (mm) of a segment preset's strip or wedge base; 0 (default) = half the segment's
+  /// annulus arc length. Must be >= 0.
+  vtkSetMacro(SegmentWidth, double);
+  vtkGetMacro(SegmentWidth, double);
+  ///@}
+
+  ///@{
   /// Fraction of an edge within which a cut snaps to the edge's node. Default 0.2.
   vtkSetClampMacro(SnapTolerance, double, 0.0, 0.49);
   vtkGetMacro(SnapTolerance, double);
@@ -90,8 +124,13 @@ protected:
   double Plane2Origin[3] = { 10.0, 0.0, -8.0 };
   double Plane2Normal[3] = { 0.153, 0.940, -0.306 };
   double SnapTolerance = 0.35;
+  int Segment = 0;
+  double SegmentWidth = 0.0;
 
 private:
+  /// The region of the Segment preset, or empty with the reason in @p bad.
+  std::vector<mitral::HalfSpace> SegmentRegion(vtkPointSet* input, std::ostringstream& bad) const;
+
   vtkResectionClip(const vtkResectionClip&) = delete;
   void operator=(const vtkResectionClip&) = delete;
 };

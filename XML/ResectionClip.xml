@@ -36,6 +36,36 @@
           remove the wedge between two planes (anterior leaflet).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Segment" command="SetSegment" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Custom"/>
+          <Entry value="1" text="A1"/>
+          <Entry value="2" text="A2"/>
+          <Entry value="3" text="A3"/>
+          <Entry value="4" text="P1"/>
+          <Entry value="5" text="P2"/>
+          <Entry value="6" text="P3"/>
+        </EnumerationDomain>
+        <Documentation>
+          Custom: cut with the box or the planes below (and their widgets). A1 ... P3: place the
+          resection on that Carpentier segment, found in the valve frame from the detected
+          commissures (each leaflet's arc in thirds), so that it moves with the valve.
+          Quadrangular: the strip SegmentWidth wide, parallel to the radial plane through the
+          segment's middle, from the free edge to the annulus. Triangular: a wedge from a point a
+          quarter of the way from the annulus to the free edge, its base SegmentWidth wide across
+          the free edge. The box and plane properties are then not used.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SegmentWidth" command="SetSegmentWidth" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="40"/>
+        <Documentation>
+          Width (mm) of a segment preset's strip, or of its wedge's base at the free edge. 0:
+          half the segment's annulus arc length (about 8 mm for P2 of a 30 mm annulus).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Segment" value="0" inverse="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="BoxCenter" command="SetBoxCenter" number_of_elements="3" default_values="-12 0 -3">
         <DoubleRangeDomain name="range"/>
         <Documentation>Centre of the resection box (mm).</Documentation>

@@ -13,6 +13,7 @@ add_library(MitralKitCore STATIC
   SurfaceCut.cxx
   AnnulusCurve.cxx SurfacePaths.cxx SurfaceColumns.cxx
   SuturePairing.cxx
+  ResectionPresets.cxx
   ValveMeasures.cxx
   FrdResults.cxx)
 add_library(MitralKit::Core ALIAS MitralKitCore)

@@ -84,23 +84,15 @@ void SplitKeptFace(SurfaceCut& cut, int a, int b, int id)
         std::vector<int> polygon = ring;
         polygon.insert(polygon.begin() + static_cast<std::ptrdiff_t>(k + 1), id);
         const int parent = cut.Kept[f].Parent;
-        std::vector<std::vector<int>> triangles = TriangulatePolygon(polygon, cut.Nodes);
-        const bool usesNode =
-          std::any_of(triangles.begin(),
-                      triangles.end(),
-                      [&](const std::vector<int>& triangle)
-                      { return std::count(triangle.begin(), triangle.end(), id) > 0; });
-        if (!usesNode)
+        // A fan from the new node: the kept faces are convex (elements clipped by planes), and
+        // the new node lies on the edge a-b, so every fan triangle has area, whereas an ear
+        // cut could take the three collinear corners a, new node, b as one triangle.
+        std::vector<std::vector<int>> triangles;
+        const std::size_t corners = polygon.size();
+        for (std::size_t j = 1; j + 1 < corners; ++j)
         {
-          // A sliver face (corners on one line to rounding) has no ear to cut: split it as a
-          // fan from the new node, so that the node stays on the surface and the edge conforms.
-          triangles.clear();
-          const std::size_t corners = polygon.size();
-          for (std::size_t j = 1; j + 1 < corners; ++j)
-          {
-            triangles.push_back(
-              { id, polygon[(k + 1 + j) % corners], polygon[(k + 2 + j) % corners] });
-          }
+          triangles.push_back(
+            { id, polygon[(k + 1 + j) % corners], polygon[(k + 2 + j) % corners] });
         }
         cut.Kept[f] = { parent, false, triangles.front() };
         for (std::size_t t = 1; t < triangles.size(); ++t)

@@ -6,7 +6,8 @@ set(core_tests
   TestChordaeTopology
   TestFrdResults
   TestFuzzRegressions
-  TestSurfaceColumns)
+  TestSurfaceColumns
+  TestResectionPresets)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)

@@ -13,6 +13,7 @@
 #include "vtkResectionClip.h"
 #include "vtkValveMetrics.h"
 
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkStringArray.h"
@@ -35,8 +36,9 @@ struct Chain
   std::map<std::string, double> Metrics;
 };
 
-/// Leaflet → (A2 triangular resection with the wedge moved by @p pose) → chordae → metrics.
-Chain Run(vtkPolyData* cloud, int columns, bool resect, const Eigen::Isometry3d& pose)
+/// Leaflet → (A2 triangular resection with the wedge moved by @p pose, or the resection preset
+/// @p segment: a P2 strip or an A2 wedge placed by the filter) → chordae → metrics.
+Chain Run(vtkPolyData* cloud, int columns, bool resect, const Eigen::Isometry3d& pose, int segment)
 {
   vtkNew<vtkPointCloudToLeaflet> leaflet;
   leaflet->SetInputData(cloud);
@@ -44,6 +46,13 @@ Chain Run(vtkPolyData* cloud, int columns, bool resect, const Eigen::Isometry3d&
   vtkNew<vtkResectionClip> clip;
   clip->SetInputConnection(leaflet->GetOutputPort());
   clip->SetTechniqueToTriangular();
+  if (segment != vtkResectionClip::CUSTOM)
+  {
+    clip->SetSegment(segment);
+    clip->SetTechnique(segment >= vtkResectionClip::SEGMENT_P1 ? vtkResectionClip::QUADRANGULAR
+                                                               : vtkResectionClip::TRIANGULAR);
+  }
+  else
   {
     // The default wedge (made for the samples, given in their valve frame), turned 4 degrees
     // about the valve axis and moved off the A2 meridian so that no plane passes exactly
@@ -73,6 +82,20 @@ Chain Run(vtkPolyData* cloud, int columns, bool resect, const Eigen::Isometry3d&
   Chain chain;
   chain.Valve = vtkSmartPointer<vtkUnstructuredGrid>::New();
   chain.Valve->ShallowCopy(chordae->GetOutput());
+  if (resect && segment != vtkResectionClip::CUSTOM)
+  {
+    // The preset removes tissue of its own segment only.
+    const char* name = segment == vtkResectionClip::SEGMENT_P2 ? "ELSET_P2" : "ELSET_A2";
+    vtkUnstructuredGrid* removed = clip->GetOutput(1);
+    vtkDataArray* inSegment = removed->GetCellData()->GetArray(name);
+    vtkIdType count = 0;
+    for (vtkIdType c = 0; inSegment && c < removed->GetNumberOfCells(); ++c)
+    {
+      count += inSegment->GetTuple1(c) != 0.0 ? 1 : 0;
+    }
+    chain.Metrics["RemovedInSegmentFraction"] =
+      removed->GetNumberOfCells() ? static_cast<double>(count) / removed->GetNumberOfCells() : 0.0;
+  }
   vtkTable* table = metrics->GetOutput();
   auto* names = vtkStringArray::SafeDownCast(table->GetColumnByName("Measure"));
   auto* values = vtkDoubleArray::SafeDownCast(table->GetColumnByName("Value"));
@@ -99,9 +122,14 @@ vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* cloud, const Eigen::Isometry3d& 
   return moved;
 }
 
-void CheckPose(const std::string& name, vtkPolyData* cloud, int columns, bool resect, int seed)
+void CheckPose(const std::string& name,
+               vtkPolyData* cloud,
+               int columns,
+               bool resect,
+               int segment,
+               int seed)
 {
-  const Chain reference = Run(cloud, columns, resect, Eigen::Isometry3d::Identity());
+  const Chain reference = Run(cloud, columns, resect, Eigen::Isometry3d::Identity(), segment);
   CHECK(reference.Valve->GetNumberOfPoints() > 0);
   CHECK(!reference.Metrics.empty());
   // A pose from the seed: rotation about a tilted axis and a translation of up to ~100 mm.
@@ -110,7 +138,7 @@ void CheckPose(const std::string& name, vtkPolyData* cloud, int columns, bool re
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.rotate(Eigen::AngleAxisd(0.9 + 1.7 * seed, axis));
   pose.pretranslate(Eigen::Vector3d(40.0 * std::cos(a), -60.0 + 25.0 * seed, 80.0 * std::sin(a)));
-  const Chain moved = Run(Moved(cloud, pose), columns, resect, pose);
+  const Chain moved = Run(Moved(cloud, pose), columns, resect, pose, segment);
   if (resect)
   {
     CHECK(reference.Metrics.count("CutEdge1Length") && reference.Metrics.count("CutEdge2Length"));
@@ -118,6 +146,13 @@ void CheckPose(const std::string& name, vtkPolyData* cloud, int columns, bool re
               << reference.Metrics.at("CutEdge2Length") << " mm, moved "
               << moved.Metrics.at("CutEdge1Length") << " / " << moved.Metrics.at("CutEdge2Length")
               << " mm\n";
+  }
+  if (reference.Metrics.count("RemovedInSegmentFraction"))
+  {
+    std::cout << "  preset " << segment << ": "
+              << 100.0 * reference.Metrics.at("RemovedInSegmentFraction")
+              << " % of the removed elements in its segment\n";
+    CHECK(reference.Metrics.at("RemovedInSegmentFraction") > 0.95);
   }
 
   // Nodes (leaflet and chordae alike) move rigidly.
@@ -179,6 +214,7 @@ int main(int argc, char* argv[])
     std::string Path;
     int Columns;
     bool Resect;
+    int Segment = vtkResectionClip::CUSTOM;
   };
   // The samples also go through an A2 triangular resection, its wedge moved with the valve.
   std::vector<Case> cases = { { dataDir + "/normal_valve.csv", 36, true },
@@ -209,14 +245,25 @@ int main(int argc, char* argv[])
       cases.push_back({ valve->Csv, valve->Columns, false });
     }
   }
-  CHECK(cases.size() == 4);
+  // The resection presets, placed by the filter in the valve frame, on the samples and on the
+  // asymmetric valve.
+  CHECK(asymmetric != nullptr);
+  for (const int segment : { vtkResectionClip::SEGMENT_P2, vtkResectionClip::SEGMENT_A2 })
+  {
+    cases.push_back({ dataDir + "/p2_prolapse.csv", 36, true, segment });
+    if (asymmetric)
+    {
+      cases.push_back({ asymmetric->Csv, asymmetric->Columns, true, segment });
+    }
+  }
+  CHECK(cases.size() == 8);
   for (const Case& c : cases)
   {
     vtkSmartPointer<vtkPolyData> cloud = mitraltest::ReadCloudCsv(c.Path);
     CHECK(cloud->GetNumberOfPoints() > 0);
     for (int seed = 0; seed < 3; ++seed)
     {
-      CheckPose(c.Path, cloud, c.Columns, c.Resect, seed);
+      CheckPose(c.Path, cloud, c.Columns, c.Resect, c.Segment, seed);
     }
   }
   return mitraltest::Finish("TestRigidMotion");
