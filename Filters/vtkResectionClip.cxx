@@ -643,6 +643,15 @@ int vtkResectionClip::RequestData(vtkInformation*,
     "SnappedNodeCount",
     static_cast<double>(std::set<int>(cut.SnappedNodes.begin(), cut.SnappedNodes.end()).size()));
   mitral::SetFieldValue(fieldData, "MinimumAngle", quality.MinimumAngle);
+  if (quality.MinimumAngle < 1.0)
+  {
+    vtkWarningMacro(<< "The cut left a degenerate element: the smallest angle of the repaired "
+                       "leaflet is "
+                    << quality.MinimumAngle
+                    << " degrees. A solver will reject it; move the cut off the commissure or "
+                       "change SnapTolerance ("
+                    << this->SnapTolerance << ").");
+  }
   mitral::SetFieldValue(fieldData, "MaximumAspectRatio", quality.MaximumAspectRatio);
   removedOutput->GetFieldData()->ShallowCopy(fieldData);
 

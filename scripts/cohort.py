@@ -14,7 +14,6 @@ Needs PYTHONPATH to hold build/lib/python (the `mitralkit` package).
 import argparse
 import csv
 import glob
-import math
 import os
 import sys
 import time
@@ -39,26 +38,25 @@ def read_cloud(path):
     return reader.GetOutput()
 
 
-def p2_box(mesh, rows):
-    """8 mm wide box over the column at theta = 180 degrees, annulus to free edge."""
-    columns = mesh.GetNumberOfPoints() // rows
-    column = columns // 2
-    annulus = mesh.GetPoint(column * rows)
-    free_edge = mesh.GetPoint(column * rows + rows - 1)
-    centre = [0.5 * (a + b) for a, b in zip(annulus, free_edge)]
-    return ([centre[0], 0.0, centre[2]],
-            [abs(annulus[0] - free_edge[0]) + 10.0, 8.0, abs(annulus[2] - free_edge[2]) + 10.0])
+SEGMENTS = ("A1", "A2", "A3", "P1", "P2", "P3")
 
 
-def a2_wedge(mesh, rows, half_angle=20.0):
-    """Two planes through the anterior leaflet at 60 % of its height, opening to the free edge."""
-    apex = mesh.GetPoint(int(round(0.6 * (rows - 1))))
-    d = [1.0 / math.sqrt(1.25), 0.0, 0.5 / math.sqrt(1.25)]
-    w = [0.4472135955, 0.0, -0.894427191]  # -z made normal to d
-    a = math.radians(half_angle)
-    n1 = [-0.0 + w[0] * math.sin(a), -math.cos(a), w[2] * math.sin(a)]
-    n2 = [w[0] * math.sin(a), math.cos(a), w[2] * math.sin(a)]
-    return apex, n1, n2
+def resection(filters, procedure):
+    """ResectionClip for 'quadrangular-<segment>' or 'triangular-<segment>' (the Segment preset
+    places it on that scallop in the valve frame); None for 'none'."""
+    if procedure == "none":
+        return None
+    technique, _, segment = procedure.partition("-")
+    if technique not in ("quadrangular", "triangular") or segment not in SEGMENTS:
+        raise ValueError("unknown procedure %r (known: none, quadrangular-<segment>, "
+                         "triangular-<segment>, segment one of %s)" % (procedure, ", ".join(SEGMENTS)))
+    clip = filters.vtkResectionClip()
+    if technique == "quadrangular":
+        clip.SetTechniqueToQuadrangular()
+    else:
+        clip.SetTechniqueToTriangular()
+    clip.SetSegment(1 + SEGMENTS.index(segment))
+    return clip
 
 
 def run_case(filters, cloud_path, procedure, out, dialect, resolution):
@@ -71,28 +69,11 @@ def run_case(filters, cloud_path, procedure, out, dialect, resolution):
     mesh = leaflet.GetOutput()
     if mesh.GetNumberOfCells() == 0:
         raise RuntimeError("%s: no leaflet could be built" % cloud_path)
-    rows = leaflet.GetRadialResolution()
     source = leaflet
-    if procedure == "quadrangular-P2":
-        clip = filters.vtkResectionClip()
+    clip = resection(filters, procedure)
+    if clip is not None:
         clip.SetInputConnection(leaflet.GetOutputPort())
-        centre, size = p2_box(mesh, rows)
-        clip.SetTechniqueToQuadrangular()
-        clip.SetBoxCenter(centre)
-        clip.SetBoxSize(size)
         source = clip
-    elif procedure == "triangular-A2":
-        clip = filters.vtkResectionClip()
-        clip.SetInputConnection(leaflet.GetOutputPort())
-        apex, n1, n2 = a2_wedge(mesh, rows)
-        clip.SetTechniqueToTriangular()
-        clip.SetPlane1Origin(apex)
-        clip.SetPlane1Normal(n1)
-        clip.SetPlane2Origin(apex)
-        clip.SetPlane2Normal(n2)
-        source = clip
-    elif procedure != "none":
-        raise ValueError("unknown procedure %r (known: %s)" % (procedure, ", ".join(PROCEDURES)))
     chordae = filters.vtkChordaeGenerator()
     chordae.SetInputConnection(source.GetOutputPort(0))
     valve = os.path.splitext(os.path.basename(cloud_path))[0]

@@ -6,7 +6,7 @@ sample valve (ordered TEE cloud, CSV) -> PointCloudToLeaflet -> ChordaeGenerator
 -> CalculixResultsReader -> ValveMetrics -> meshes (.vtu), decks (.inp), results (.frd),
 screenshots (segments, repair, von Mises stress) and the valve measures (CSV).
 
-    PV_PLUGIN_PATH=build/lib/paraview-5.11/plugins/MitralKit \\
+    PV_PLUGIN_PATH=$(echo build/lib/paraview-*/plugins/MitralKit) \\
       xvfb-run -a pvbatch scripts/demo.py --case Data/p2_prolapse.csv --out out/p2_prolapse
 """
 import argparse
@@ -30,18 +30,6 @@ MEASURES = ["AnnulusPerimeter", "FreeEdgePerimeter", "LeafletArea", "MinimumAngl
 def field_values(data, names):
     field = data.GetFieldData()
     return {name: field.GetArray(name).GetValue(0) for name in names if field.GetArray(name)}
-
-
-def p2_box(leaflet):
-    """A quadrangular resection box over P2: 8 mm wide, spanning annulus to free edge.
-
-    Node (column j, row i) of the default 120 x 15 mesh is j * 15 + i; column 60 is theta = 180.
-    """
-    annulus = leaflet.GetPoint(60 * 15)
-    free_edge = leaflet.GetPoint(60 * 15 + 14)
-    centre = [0.5 * (a + b) for a, b in zip(annulus, free_edge)]
-    size = [abs(annulus[0] - free_edge[0]) + 10.0, 8.0, abs(annulus[2] - free_edge[2]) + 10.0]
-    return [centre[0], 0.0, centre[2]], size
 
 
 def segment_colouring(source):
@@ -134,8 +122,8 @@ def main():
     valve = ChordaeGenerator(Input=leaflet)
     save("leaflet + chordae", valve, "valve.vtu")
 
-    centre, size = p2_box(servermanager.Fetch(leaflet))
-    clip = ResectionClip(Input=leaflet, Technique="Quadrangular", BoxCenter=centre, BoxSize=size)
+    # A quadrangular resection of P2, placed on that scallop in the valve frame.
+    clip = ResectionClip(Input=leaflet, Technique="Quadrangular", Segment="P2")
     repaired = ChordaeGenerator(Input=clip)
     save("repaired valve", repaired, "repaired_valve.vtu")
     save("removed tissue", OutputPort(clip, 1), "removed_tissue.vtu")

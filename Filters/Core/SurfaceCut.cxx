@@ -324,6 +324,42 @@ std::vector<std::vector<int>> TriangulatePolygon(const std::vector<int>& corners
     ring.pop_back();
   }
   std::vector<std::vector<int>> triangles;
+  // A corner on the line of its two neighbours (a cut point on an edge) must stay a corner of
+  // triangles with area: on the convex faces a clip leaves, the fan from it does that, while
+  // ear cutting could leave it and its neighbours as the last, flat triangle.
+  const auto flat = [&](std::size_t k) {
+    const std::size_t n = ring.size();
+    const int a = ring[(k + n - 1) % n], b = ring[k], c = ring[(k + 1) % n];
+    const double scale = std::max(
+      { (nodes[static_cast<std::size_t>(a)] - nodes[static_cast<std::size_t>(b)]).squaredNorm(),
+        (nodes[static_cast<std::size_t>(c)] - nodes[static_cast<std::size_t>(b)]).squaredNorm(),
+        1e-300 });
+    return Area2(nodes, a, b, c) <= 1e-12 * scale;
+  };
+  for (std::size_t k = 0; ring.size() > 3 && k < ring.size(); ++k)
+  {
+    if (!flat(k))
+    {
+      continue;
+    }
+    const std::size_t n = ring.size();
+    bool fanHasArea = true;
+    std::vector<std::vector<int>> fan;
+    for (std::size_t j = 1; j + 1 < n; ++j)
+    {
+      fan.push_back({ ring[k], ring[(k + j) % n], ring[(k + j + 1) % n] });
+      const std::vector<int>& t = fan.back();
+      const double scale = std::max(
+        { (nodes[static_cast<std::size_t>(t[1])] - nodes[static_cast<std::size_t>(t[0])]).squaredNorm(),
+          (nodes[static_cast<std::size_t>(t[2])] - nodes[static_cast<std::size_t>(t[0])]).squaredNorm(),
+          1e-300 });
+      fanHasArea = fanHasArea && Area2(nodes, t[0], t[1], t[2]) > 1e-12 * scale;
+    }
+    if (fanHasArea)
+    {
+      return fan;
+    }
+  }
   while (ring.size() > 3)
   {
     const std::size_t n = ring.size();

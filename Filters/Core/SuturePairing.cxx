@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SuturePairing.h"
 
+#include "MeshQuality.h"
+
 #include "ChordaeTopology.h"
 
 #include <algorithm>
@@ -69,6 +71,20 @@ void StartAtFreeEdge(std::vector<int>& side,
   }
 }
 
+/// The smallest corner angle (degrees) of @p triangles; 0 for none.
+double WorstAngle(const std::vector<std::vector<int>>& triangles, const std::vector<Point3>& nodes)
+{
+  double worst = triangles.empty() ? 0.0 : 180.0;
+  for (const std::vector<int>& triangle : triangles)
+  {
+    const Point3 corners[3] = { nodes[static_cast<std::size_t>(triangle[0])],
+                                nodes[static_cast<std::size_t>(triangle[1])],
+                                nodes[static_cast<std::size_t>(triangle[2])] };
+    worst = std::min(worst, MinimumAngleDegrees(corners, 3));
+  }
+  return worst;
+}
+
 /// Inserts node @p id between consecutive corners a → b of the kept face holding edge (a, b).
 void SplitKeptFace(SurfaceCut& cut, int a, int b, int id)
 {
@@ -84,15 +100,20 @@ void SplitKeptFace(SurfaceCut& cut, int a, int b, int id)
         std::vector<int> polygon = ring;
         polygon.insert(polygon.begin() + static_cast<std::ptrdiff_t>(k + 1), id);
         const int parent = cut.Kept[f].Parent;
-        // A fan from the new node: the kept faces are convex (elements clipped by planes), and
-        // the new node lies on the edge a-b, so every fan triangle has area, whereas an ear
-        // cut could take the three collinear corners a, new node, b as one triangle.
+        // Two candidate splits: a fan from the new node (valid on the convex faces a clip
+        // leaves, and never the three collinear corners a, new node, b as one triangle), and
+        // the ear-cut triangulation; the one whose worst triangle has the larger angle wins.
         std::vector<std::vector<int>> triangles;
         const std::size_t corners = polygon.size();
         for (std::size_t j = 1; j + 1 < corners; ++j)
         {
           triangles.push_back(
             { id, polygon[(k + 1 + j) % corners], polygon[(k + 2 + j) % corners] });
+        }
+        const std::vector<std::vector<int>> ears = TriangulatePolygon(polygon, cut.Nodes);
+        if (WorstAngle(ears, cut.Nodes) > WorstAngle(triangles, cut.Nodes))
+        {
+          triangles = ears;
         }
         cut.Kept[f] = { parent, false, triangles.front() };
         for (std::size_t t = 1; t < triangles.size(); ++t)
