@@ -11,8 +11,15 @@
 
 namespace mitral
 {
+struct FEModel;
+
 /// True when the global controller runs more than one process.
 bool RunsInParallel();
+
+/// The first rank's model becomes the union of every rank's @p model piece, gathered as raw
+/// bytes (mitral::PackModel); with one process nothing is copied. True on the first rank, which
+/// then writes; false on the others. Every rank must call it.
+bool GatherModelToFirstRank(FEModel& model);
 }
 
 #endif

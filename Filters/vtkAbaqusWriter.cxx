@@ -8,8 +8,11 @@
 
 #include "vtkErrorCode.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 
@@ -45,8 +48,16 @@ int vtkAbaqusWriter::FillInputPortInformation(int, vtkInformation* info)
     this->Modified();                                                                              \
   }
 
+// The enumerated properties take only their listed values; another is an error naming it, and
+// the property keeps its value.
 void vtkAbaqusWriter::SetDialect(int dialect)
 {
+  if (dialect != ABAQUS && dialect != CALCULIX)
+  {
+    vtkErrorMacro(<< "Dialect " << dialect << " is not one of 0 (Abaqus) and 1 (CalculiX); it stays "
+                  << this->GetDialect() << ".");
+    return;
+  }
   this->Options->Dialect =
     dialect == CALCULIX ? mitral::DeckDialect::CalculiX : mitral::DeckDialect::Abaqus;
   this->Modified();
@@ -133,6 +144,13 @@ void vtkAbaqusWriter::SetPressurePoint(int index, double time, double fraction)
 
 void vtkAbaqusWriter::SetBoundaryFixity(int fixity)
 {
+  if (fixity != 0 && fixity != 1)
+  {
+    vtkErrorMacro(<< "BoundaryFixity " << fixity
+                  << " is not one of 0 (Pinned) and 1 (Encastre); it stays "
+                  << (this->Options->Fixity == mitral::BoundaryFixity::Encastre ? 1 : 0) << ".");
+    return;
+  }
   this->Options->Fixity =
     fixity == 1 ? mitral::BoundaryFixity::Encastre : mitral::BoundaryFixity::Pinned;
   this->Modified();
@@ -140,6 +158,13 @@ void vtkAbaqusWriter::SetBoundaryFixity(int fixity)
 
 void vtkAbaqusWriter::SetStepProcedure(int procedure)
 {
+  if (procedure != 0 && procedure != 1)
+  {
+    vtkErrorMacro(<< "StepProcedure " << procedure
+                  << " is not one of 0 (Explicit) and 1 (Implicit); it stays "
+                  << (this->Options->Procedure == mitral::StepProcedure::Implicit ? 1 : 0) << ".");
+    return;
+  }
   this->Options->Procedure =
     procedure == 1 ? mitral::StepProcedure::Implicit : mitral::StepProcedure::ExplicitDynamic;
   this->Modified();
@@ -155,17 +180,53 @@ void vtkAbaqusWriter::SetImplicitIncrements(double initial, double minimum, doub
 
 void vtkAbaqusWriter::SetCalculixLeafletLaw(int law)
 {
+  if (law != 0 && law != 1)
+  {
+    vtkErrorMacro(<< "CalculixLeafletLaw " << law
+                  << " is not one of 0 (NeoHooke) and 1 (Yeoh); it stays "
+                  << (this->Options->CalculixLaw == mitral::CalculixLeafletLaw::NeoHooke ? 0 : 1)
+                  << ".");
+    return;
+  }
   this->Options->CalculixLaw =
     law == 0 ? mitral::CalculixLeafletLaw::NeoHooke : mitral::CalculixLeafletLaw::Yeoh;
   this->Modified();
 }
 
+vtkTypeBool vtkAbaqusWriter::ProcessRequest(vtkInformation* request,
+                                            vtkInformationVector** inputVector,
+                                            vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (this->GatherPieces &&
+      request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()) && controller &&
+      controller->GetNumberOfProcesses() > 1)
+  {
+    vtkInformation* in = inputVector[0]->GetInformationObject(0);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(),
+            controller->GetLocalProcessId());
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(),
+            controller->GetNumberOfProcesses());
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    return 1;
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
 void vtkAbaqusWriter::WriteData()
 {
+  // Every rank turns its piece into a model; in parallel the pieces are gathered to the first
+  // rank as raw bytes, which writes the deck. With one process nothing is copied.
   auto* mesh = vtkPointSet::SafeDownCast(this->GetInput());
-  if (!mesh || (mesh->GetNumberOfCells() == 0 && mitral::RunsInParallel()))
+  mitral::FEModel model;
+  std::string error;
+  if (mesh && mesh->GetNumberOfCells() > 0 && !mitral::MakeDeckModel(mesh, model, &error))
   {
-    return; // a rank without a piece writes nothing
+    model = mitral::FEModel(); // nothing of a piece that cannot be represented
+  }
+  if (this->GatherPieces && !mitral::GatherModelToFirstRank(model))
+  {
+    return; // not the writing rank
   }
   if (!this->FileName || !*this->FileName)
   {
@@ -173,13 +234,11 @@ void vtkAbaqusWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return;
   }
-  mitral::FEModel model;
-  std::string error;
-  if (mesh->GetNumberOfCells() == 0)
+  if (model.GetNumberOfElements() == 0)
   {
-    error = "the input has no elements";
+    error = !error.empty() ? error : "the input has no elements";
   }
-  else if (mitral::MakeDeckModel(mesh, model, &error))
+  else
   {
     this->UpdateProgress(0.3);
     if (mitral::WriteDeckFile(model, *this->Options, this->FileName, &error))
@@ -197,27 +256,44 @@ void vtkAbaqusWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   const mitral::DeckOptions& o = *this->Options;
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "GatherPieces: " << (this->GatherPieces ? "on" : "off") << "\n";
   os << indent << "Dialect: " << (this->GetDialect() == CALCULIX ? "CalculiX" : "Abaqus") << "\n";
-  os << indent << "LeafletThickness: " << o.LeafletThickness << "\n";
-  os << indent << "Density: " << o.Density << "\n";
+  os << indent << "LeafletThickness: " << o.LeafletThickness << " mm\n";
+  os << indent << "Density: " << o.Density << " t/mm3\n";
   os << indent << "AnteriorFung: " << o.AnteriorFung.C << " " << o.AnteriorFung.A1 << " "
      << o.AnteriorFung.A2 << " " << o.AnteriorFung.A3 << "\n";
   os << indent << "PosteriorFung: " << o.PosteriorFung.C << " " << o.PosteriorFung.A1 << " "
      << o.PosteriorFung.A2 << " " << o.PosteriorFung.A3 << "\n";
+  os << indent << "FungShearFraction: " << o.FungShearFraction << "\n";
+  os << indent << "FungOutOfPlaneFraction: " << o.FungOutOfPlaneFraction << "\n";
+  os << indent << "BulkToShearRatio: " << o.BulkToShearRatio << "\n";
+  os << indent << "ShellSectionPoints: " << o.ShellSectionPoints << "\n";
   os << indent << "MainChordae: " << o.MainChordae.YoungsModulus << " "
      << o.MainChordae.PoissonRatio << " " << o.MainChordae.Area << "\n";
   os << indent << "SubChordae: " << o.SubChordae.YoungsModulus << " " << o.SubChordae.PoissonRatio
      << " " << o.SubChordae.Area << "\n";
-  os << indent << "MassDampingAlpha: " << o.MassDampingAlpha << "\n";
-  os << indent << "PeakSystolicPressure (MPa): " << o.PeakSystolicPressure << "\n";
-  os << indent << "PressurePoints: " << o.PressureCurve.size() << "\n";
+  os << indent << "MassDampingAlpha: " << o.MassDampingAlpha << " 1/s\n";
+  os << indent << "PeakSystolicPressure: " << o.PeakSystolicPressure / MegapascalPerMmHg
+     << " mmHg (" << o.PeakSystolicPressure << " MPa)\n";
+  os << indent << "PressureCurve (" << o.PressureCurve.size() << " points, time s, fraction):";
+  for (const mitral::PressurePoint& p : o.PressureCurve)
+  {
+    os << " (" << p.Time << ", " << p.Fraction << ")";
+  }
+  os << "\n";
   os << indent
      << "BoundaryFixity: " << (o.Fixity == mitral::BoundaryFixity::Encastre ? "Encastre" : "Pinned")
      << "\n";
   os << indent << "FrictionCoefficient: " << o.FrictionCoefficient << "\n";
   os << indent << "StepProcedure: "
      << (o.Procedure == mitral::StepProcedure::Implicit ? "Implicit" : "Explicit") << "\n";
-  os << indent << "SutureStepTime: " << o.SutureStepTime << ", CycleStepTime: " << o.CycleStepTime
-     << "\n";
+  os << indent << "SutureStepTime: " << o.SutureStepTime << " s\n";
+  os << indent << "CycleStepTime: " << o.CycleStepTime << " s\n";
+  os << indent << "ImplicitIncrements: " << o.ImplicitInitialIncrement << " "
+     << o.ImplicitMinimumIncrement << " " << o.ImplicitMaximumIncrement << " s\n";
+  os << indent << "OutputIntervals: " << o.OutputIntervals << "\n";
+  os << indent << "CalculixLeafletLaw: "
+     << (o.CalculixLaw == mitral::CalculixLeafletLaw::NeoHooke ? "NeoHooke" : "Yeoh") << "\n";
   os << indent << "CalculixPressureFraction: " << o.CalculixPressureFraction << "\n";
+  os << indent << "CalculixLeafletSpring: " << o.CalculixLeafletSpring << " N/mm\n";
 }

@@ -44,7 +44,7 @@ public:
 
   ///@{
   /// ABAQUS (default: Fung leaflets, general contact, dynamic steps) or CALCULIX (isotropic
-  /// substitute, static steps, chordae as beams).
+  /// substitute, static steps, chordae as beams). Another value is reported and ignored.
   void SetDialect(int dialect);
   int GetDialect();
   ///@}
@@ -76,7 +76,8 @@ public:
   ///@{
   /// Loads and supports: mass-proportional damping alpha (1/s), peak systolic transvalvular
   /// pressure (mmHg), the pressure curve (time s, fraction of the peak), fixity of ANNULUS and
-  /// PAPILLARY_* (0 pinned, 1 encastre) and the leaflet friction coefficient.
+  /// PAPILLARY_* (0 pinned, 1 encastre; another value is reported and ignored) and the leaflet
+  /// friction coefficient.
   void SetMassDampingAlpha(double value);
   void SetPeakSystolicPressure(double mmHg);
   void SetNumberOfPressurePoints(int count);
@@ -86,8 +87,8 @@ public:
   ///@}
 
   ///@{
-  /// Steps: 0 explicit dynamic, 1 implicit; suture and cycle durations (s), implicit
-  /// increments (s) and the number of field-output intervals.
+  /// Steps: 0 explicit dynamic, 1 implicit (another value is reported and ignored); suture and
+  /// cycle durations (s), implicit increments (s) and the number of field-output intervals.
   void SetStepProcedure(int procedure);
   void SetSutureStepTime(double value);
   void SetCycleStepTime(double value);
@@ -96,8 +97,9 @@ public:
   ///@}
 
   ///@{
-  /// CalculiX substitutes: leaflet law (0 neo-Hooke, 1 Yeoh), the fraction of the peak
-  /// pressure the static step reaches, and the grounded leaflet spring (N/mm).
+  /// CalculiX substitutes: leaflet law (0 neo-Hooke, 1 Yeoh; another value is reported and
+  /// ignored), the fraction of the peak pressure the static step reaches, and the grounded
+  /// leaflet spring (N/mm).
   void SetCalculixLeafletLaw(int law);
   void SetCalculixPressureFraction(double value);
   void SetCalculixLeafletSpring(double value);
@@ -106,12 +108,29 @@ public:
   /// The options the next write uses.
   const mitral::DeckOptions& GetDeckOptions() const { return *this->Options; }
 
+  ///@{
+  /// Off (default): this writer writes the input it is given, on whatever rank it runs (e.g.
+  /// one deck per case of a cohort spread over ranks). On (the ParaView proxy's setting): in a
+  /// parallel run every rank asks for its piece and the pieces are gathered to the first rank,
+  /// which writes one deck; every rank must then write together.
+  vtkSetMacro(GatherPieces, bool);
+  vtkGetMacro(GatherPieces, bool);
+  vtkBooleanMacro(GatherPieces, bool);
+  ///@}
+
 protected:
   vtkAbaqusWriter();
   ~vtkAbaqusWriter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// In parallel, asks the input for this rank's piece, so that the pieces gathered to the first
+  /// rank make up the mesh once.
+  vtkTypeBool ProcessRequest(vtkInformation* request,
+                             vtkInformationVector** inputVector,
+                             vtkInformationVector* outputVector) override;
   void WriteData() override;
+
+  bool GatherPieces = false;
 
   char* FileName = nullptr;
   std::unique_ptr<mitral::DeckOptions> Options;

@@ -1,10 +1,33 @@
 <ServerManagerConfiguration>
-  <ProxyGroup name="internal_writers">
-    <Proxy name="AbaqusWriterCore" class="vtkAbaqusWriter">
-      <Documentation short_help="Internal: the deck writer that AbaqusWriter drives.">
-        The deck writer itself; the AbaqusWriter proxy gathers the pieces of a distributed mesh
-        to the first rank and calls it there.
+  <ProxyGroup name="writers">
+    <WriterProxy name="AbaqusWriter" class="vtkAbaqusWriter" file_name_method="SetFileName"
+      supports_parallel="1" label="Abaqus Writer">
+      <Documentation short_help="Write the valve as a complete, runnable Abaqus or CalculiX input deck (.inp).">
+        Writes nodes, S3R/S4R leaflet shells and T3D2 chordae, every NSET_ / ELSET_ array as a
+        set, materials, damping, the cardiac pressure cycle on the ventricular surface,
+        supports, contact and steps (a suture step first when the mesh carries
+        SutureDisplacement), so that the deck runs with no further editing. The file is written
+        atomically. In parallel every rank's piece is gathered to the first rank as raw bytes
+        (no text round trip), which writes the deck; with one process nothing is copied.
       </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Documentation>The valve mesh: leaflets (and chordae) with their set arrays.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <FileListDomain name="files"/>
+        <Documentation>The deck to write (.inp).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="GatherPieces" command="SetGatherPieces" number_of_elements="1"
+        default_values="1" panel_visibility="never">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          In a parallel run, gather every rank's piece to the first rank, which writes the one
+          deck. Always on for this proxy; the VTK class alone writes what it is given.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Dialect" command="SetDialect" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Abaqus"/>
@@ -138,62 +161,11 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>CalculiX dialect: grounded spring stiffness (N/mm) on each free leaflet node, a static stand-in for the damping. Assumption; 0 removes the springs.</Documentation>
       </DoubleVectorProperty>
-    </Proxy>
-  </ProxyGroup>
-  <ProxyGroup name="writers">
-    <PSWriterProxy name="AbaqusWriter" class="vtkParallelSerialWriter" file_name_method="SetFileName"
-      base_proxygroup="internal_writers" base_proxyname="ParallelSerialWriter" label="Abaqus Writer">
-      <Documentation short_help="Write the valve as a complete, runnable Abaqus or CalculiX input deck (.inp).">
-        Writes nodes, S3R/S4R leaflet shells and T3D2 chordae, every NSET_ / ELSET_ array as a
-        set, materials, damping, the cardiac pressure cycle on the ventricular surface,
-        supports, contact and steps (a suture step first when the mesh carries
-        SutureDisplacement), so that the deck runs with no further editing. The file is written
-        atomically. In parallel the pieces are gathered to the first rank.
-      </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPointSet"/>
-        </DataTypeDomain>
-        <Documentation>The valve mesh: leaflets (and chordae) with their set arrays.</Documentation>
-      </InputProperty>
-      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
-        <FileListDomain name="files"/>
-        <Documentation>The deck to write (.inp).</Documentation>
-      </StringVectorProperty>
-      <SubProxy>
-        <Proxy name="Writer" proxygroup="internal_writers" proxyname="AbaqusWriterCore"/>
-        <ExposedProperties>
-          <Property name="Dialect"/>
-          <Property name="LeafletThickness"/>
-          <Property name="Density"/>
-          <Property name="AnteriorFung"/>
-          <Property name="PosteriorFung"/>
-          <Property name="FungShearFraction"/>
-          <Property name="FungOutOfPlaneFraction"/>
-          <Property name="BulkToShearRatio"/>
-          <Property name="ShellSectionPoints"/>
-          <Property name="MainChordae"/>
-          <Property name="SubChordae"/>
-          <Property name="MassDampingAlpha"/>
-          <Property name="PeakSystolicPressure"/>
-          <Property name="PressureCurve"/>
-          <Property name="BoundaryFixity"/>
-          <Property name="FrictionCoefficient"/>
-          <Property name="StepProcedure"/>
-          <Property name="SutureStepTime"/>
-          <Property name="CycleStepTime"/>
-          <Property name="ImplicitIncrements"/>
-          <Property name="OutputIntervals"/>
-          <Property name="CalculixLeafletLaw"/>
-          <Property name="CalculixPressureFraction"/>
-          <Property name="CalculixLeafletSpring"/>
-        </ExposedProperties>
-      </SubProxy>
       <Hints>
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>
         <WriterFactory extensions="inp" file_description="Abaqus / CalculiX input deck"/>
       </Hints>
-    </PSWriterProxy>
+    </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

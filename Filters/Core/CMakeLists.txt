@@ -14,7 +14,9 @@ add_library(MitralKitCore STATIC
   AnnulusCurve.cxx SurfacePaths.cxx SurfaceColumns.cxx
   SuturePairing.cxx
   ResectionPresets.cxx
+  ModelPacking.cxx
   ValveMeasures.cxx
+  ClosureMeasures.cxx
   FrdResults.cxx)
 add_library(MitralKit::Core ALIAS MitralKitCore)
 target_include_directories(MitralKitCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

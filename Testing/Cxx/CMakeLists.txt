@@ -7,7 +7,9 @@ set(core_tests
   TestFrdResults
   TestFuzzRegressions
   TestSurfaceColumns
-  TestResectionPresets)
+  TestResectionPresets
+  TestClosureMeasures
+  TestModelPacking)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)

@@ -25,9 +25,19 @@ def meshio_counts(path):
     return len(mesh.points), cells, mesh.point_sets, mesh.cell_sets
 
 
+def exposed_properties():
+    """The vtkAbaqusWriter properties of the AbaqusWriter proxy (XML/AbaqusWriter.xml), but its
+    input and file name."""
+    import xml.etree.ElementTree as ElementTree
+    xml = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "XML", "AbaqusWriter.xml")
+    writer = next(ElementTree.parse(xml).iter("WriterProxy"))
+    return [prop.get("name") for prop in writer
+            if prop.tag.endswith("VectorProperty") and prop.get("name") != "FileName"]
+
+
 def main():
     mitraltest.load_plugin(globals())
-    from paraview.simple import CSVReader, SaveData
+    from paraview.simple import CSVReader, Delete, SaveData
     folder = tempfile.mkdtemp(prefix="mitralkit-decks-")
     try:
         for case in mitraltest.SAMPLE_CASES:
@@ -69,18 +79,27 @@ def main():
             text = handle.read().upper()
         check(text.find("SUTURE") > 0 and text.find("SUTURE") < text.rfind("*DSLOAD"), "no suture step first")
 
-        # An unwritable path is an error, and a failed write never damages an existing deck.
+        # An unwritable path is an error naming the deck, and nothing is created or damaged.
+        # The deck's folder is a regular file: no one, root included, can create a file below
+        # it (a folder without write permission would not stop root, as CI runs).
         locked = os.path.join(folder, "locked")
         os.mkdir(locked)
+        stand_in = os.path.join(locked, "decks")
+        with open(stand_in, "w") as handle:
+            handle.write("precious\n")
+        unwritable = os.path.join(stand_in, "valve.inp")
+        writer = AbaqusWriter(Input=repaired, FileName=unwritable)
+        code, error = mitraltest.write_catching_errors(writer)
+        Delete(writer)
+        check(code != 0 and unwritable in error and "Not a directory" in error,
+              "an unwritable path: error code %d, %r" % (code, error))
+        with open(stand_in) as handle:
+            check(handle.read() == "precious\n", "a failed write damaged the file in its way")
+        check(os.listdir(locked) == ["decks"], "a failed write left %s" % os.listdir(locked))
+        print("an unwritable path: %s" % error.strip().rsplit(": ", 1)[-1])
         existing = os.path.join(locked, "valve.inp")
         with open(existing, "w") as handle:
             handle.write("precious\n")
-        os.chmod(locked, 0o555)
-        if os.geteuid() != 0:  # root ignores directory permissions
-            SaveData(existing, proxy=repaired)
-            with open(existing) as handle:
-                check(handle.read() == "precious\n", "an existing deck was damaged")
-        os.chmod(locked, 0o755)
         # Points only (vertex cells) cannot become a deck: an error, and the old file stays.
         from paraview.simple import TableToPoints
         points = TableToPoints(Input=CSVReader(FileName=[mitraltest.sample("normal_valve")]),
@@ -88,7 +107,23 @@ def main():
         SaveData(existing, proxy=points)
         with open(existing) as handle:
             check(handle.read() == "precious\n", "a failed write damaged the existing deck")
-        check(not [n for n in os.listdir(locked) if n != "valve.inp"], "a temporary file was left behind")
+        check(sorted(os.listdir(locked)) == ["decks", "valve.inp"], "a temporary file was left behind")
+
+        # PrintSelf names every property the proxy has, with its value.
+        writer = AbaqusWriter(Input=repaired, FileName=existing, Dialect="CalculiX",
+                              ShellSectionPoints=7, CalculixLeafletSpring=0.00025)
+        printed = str(mitraltest.deck_writer(writer))
+        names = ["FileName"] + exposed_properties()
+        check(len(names) > 20, "only %d writer properties found" % len(names))
+        lines = [line.strip() for line in printed.splitlines()]
+        missing = [n for n in names
+                   if not any(line.startswith((n + ":", n + " (")) for line in lines)]
+        check(not missing, "PrintSelf leaves out %s:\n%s" % (missing, printed))
+        for text in ("Dialect: CalculiX", "ShellSectionPoints: 7", "CalculixLeafletSpring: 0.00025",
+                     "PeakSystolicPressure: 120 mmHg", "CalculixLeafletLaw: Yeoh"):
+            check(text in printed, "PrintSelf lacks %r:\n%s" % (text, printed))
+        Delete(writer)
+        print("PrintSelf covers the %d properties of the writer" % len(names))
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 

@@ -67,6 +67,33 @@ def deck_body(path):
     return out
 
 
+def write_catching_errors(writer):
+    """Runs a writer proxy (AbaqusWriter(Input=..., FileName=...)); returns its VTK object's
+    error code and the text of the errors it reported, which are caught instead of printed."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def caught(_object, _event, text):
+        messages.append(text)
+
+    vtk_writer = deck_writer(writer)
+    observer = vtk_writer.AddObserver("ErrorEvent", caught)
+    try:
+        writer.UpdatePipeline()
+    finally:
+        vtk_writer.RemoveObserver(observer)
+    return vtk_writer.GetErrorCode(), "".join(messages)
+
+
+def deck_writer(writer):
+    """The vtkAbaqusWriter of an AbaqusWriter proxy (the proxy's own object; it gathers the
+    pieces of a distributed mesh itself)."""
+    vtk_object = writer.GetClientSideObject()
+    return vtk_object.GetWriter() if hasattr(vtk_object, "GetWriter") else vtk_object
+
+
 def image_is_not_blank(path, minimum_colours=16):
     """True when the PNG at `path` shows a picture: many distinct colours, not one flat fill."""
     from vtkmodules.vtkIOImage import vtkPNGReader
