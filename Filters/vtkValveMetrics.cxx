@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkValveMetrics.h"
 
+#include "ClosureMeasures.h"
 #include "MitralDeckModel.h"
 #include "MitralParallel.h"
 #include "ValveMeasures.h"
@@ -42,7 +43,17 @@ int vtkValveMetrics::RequestData(vtkInformation*,
     vtkErrorMacro(<< "Cannot measure the valve: " << error << ".");
     return 1;
   }
-  const std::vector<mitral::ValveMeasure> rows = mitral::MeasureValve(model);
+  if (!(this->LeafletThickness > 0.0))
+  {
+    vtkErrorMacro(<< "Cannot measure closure: LeafletThickness is " << this->LeafletThickness
+                  << " mm; it must be > 0.");
+    return 1;
+  }
+  std::vector<mitral::ValveMeasure> rows = mitral::MeasureValve(model);
+  for (const mitral::ValveMeasure& row : mitral::MeasureClosure(model, this->LeafletThickness))
+  {
+    rows.push_back(row);
+  }
   vtkNew<vtkStringArray> names;
   names->SetName("Measure");
   vtkNew<vtkDoubleArray> values;
@@ -64,4 +75,5 @@ int vtkValveMetrics::RequestData(vtkInformation*,
 void vtkValveMetrics::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "LeafletThickness: " << this->LeafletThickness << " mm\n";
 }

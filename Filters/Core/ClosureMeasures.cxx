@@ -1438,12 +1438,37 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
     rows.push_back({ "TentingHeight", -lowest, "mm" });
   }
   rows.push_back({ "TentingVolume", seen.Tenting, "mm3" });
+  // Heights of leaflet points above the annulus at the same angle about the axis (the annulus
+  // height, interpolated around the loop, taken off), so that the horns of a saddle-shaped
+  // annulus do not read as billow or prolapse.
+  std::vector<std::pair<double, double>> rim;
+  for (int id : annulusIds)
+  {
+    const Point3 q = local[static_cast<Index>(id)];
+    rim.emplace_back(std::atan2(q.y(), q.x()), q.z());
+  }
+  std::sort(rim.begin(), rim.end());
+  const auto aboveAnnulus = [&rim](const Point3& q) {
+    const double angle = std::atan2(q.y(), q.x());
+    std::size_t k = 0;
+    while (k < rim.size() && rim[k].first <= angle)
+    {
+      ++k;
+    }
+    const auto& a = rim[(k + rim.size() - 1) % rim.size()];
+    const auto& b = rim[k % rim.size()];
+    double span = b.first - a.first, past = angle - a.first;
+    span += span <= 0.0 ? 2.0 * Pi : 0.0;
+    past += past < 0.0 ? 2.0 * Pi : 0.0;
+    const double f = span > 0.0 ? std::min(1.0, past / span) : 0.0;
+    return q.z() - (a.second + f * (b.second - a.second));
+  };
   double highest = 0.0;
   for (Index n = 0; n < nodes; ++n)
   {
     if (shells.OnLeaflet[n])
     {
-      highest = std::max(highest, local[n].z());
+      highest = std::max(highest, aboveAnnulus(local[n]));
     }
   }
   rows.push_back({ "BillowHeight", highest, "mm" });
@@ -1469,7 +1494,7 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
       }
       for (int k = 0; k < count; ++k)
       {
-        top = std::max(top, local[static_cast<Index>(c[k])].z());
+        top = std::max(top, aboveAnnulus(local[static_cast<Index>(c[k])]));
       }
     }
     if (top > -Infinity)

@@ -83,11 +83,14 @@
  * - TentingVolume [mm3]: the volume between the annulus plane and the leaflets below it, within
  *   the projected annulus: on the same raster, the depth below the plane of the atrial-most
  *   leaflet surface over each pixel centre (no dilation).
- * - BillowHeight [mm]: the highest leaflet node above the annulus plane, 0 if none is above.
+ * - BillowHeight [mm]: the highest leaflet node above the annulus, 0 if none is above. Heights
+ *   here and in ProlapseHeight are taken above the annulus at the node's angle about the axis
+ *   (the annulus loop's height over the plane, interpolated in angle, taken off), so that the
+ *   horns of a saddle-shaped annulus do not read as billow or prolapse.
  * - BillowVolume [mm3]: the volume between the annulus plane and the atrial-most leaflet surface
  *   where it lies above the plane, over the whole raster (also beyond the annulus outline).
  * - ProlapseHeightA1 … ProlapseHeightP3 [mm]*: the highest node of each Carpentier segment's
- *   leaflet elements above the annulus plane (negative when the segment lies wholly below it);
+ *   leaflet elements above the annulus (negative when the segment lies wholly below it);
  *   clinical prolapse is more than 2 mm. Left out when the segment's set is absent or empty.
  *
  * **Bad input.** No rows (and a map of +infinity gaps, nothing coapted) when the thickness is not

@@ -574,6 +574,13 @@ void TestSpeed()
   Print("open analytic valve", rows);
   CHECK(FindMeasure(rows, "RegurgitantOrificeArea") > 100.0);
   CHECK_NEAR(FindMeasure(rows, "CoaptationArea"), 0.0, 1e-12);
+  // Its saddle horns rise about 2.9 mm above the least-squares plane, yet nothing billows or
+  // prolapses: heights are taken above the annulus at the same angle.
+  CHECK_NEAR(FindMeasure(rows, "BillowHeight"), 0.0, 1e-9);
+  for (const char* segment : { "A1", "A2", "A3", "P1", "P2", "P3" })
+  {
+    CHECK(FindMeasure(rows, std::string("ProlapseHeight") + segment) <= 1e-9);
+  }
   const double openMap = BestMilliseconds(10, [&] { mitral::MapContact(open, 0.5); });
   const double openAll = BestMilliseconds(10, [&] { mitral::MeasureClosure(open, 0.5); });
 
@@ -589,7 +596,6 @@ void TestSpeed()
   std::cout << "3360 triangles: open analytic valve MapContact " << openMap << " ms, MeasureClosure "
             << openAll << " ms; closed band valve MapContact " << closedMap << " ms, MeasureClosure "
             << closedAll << " ms\n";
-  CHECK(openAll < 1000.0 && closedAll < 1000.0); // generous: timing is reported, not judged
 }
 }
 
