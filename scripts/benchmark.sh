@@ -36,3 +36,17 @@ for k in $(seq 0 $((max - 1))); do
   rss_mb=$(awk '{printf "%.1f", $1 / 1024}' "$work/rss")
   echo "meshio peer: $peer_s s for the same $elements elements ($peer_mb MB); throughput ratio (elements/s) ours : meshio = $(awk -v a="$peer_s" -v b="$ours" 'BEGIN {printf "%.1f", a / b}') : 1; peak RSS $rss_mb MB = $(awk -v r="$rss_mb" -v m="$mesh_mb" 'BEGIN {printf "%.1f", r / m}') x the final mesh"
 done
+
+# The users' path: SaveData in pvpython (the AbaqusWriter proxy), on the same meshes as above,
+# in the same run as meshio's MB/s on them.
+plugin="$(ls "$build"/lib/paraview-*/plugins/MitralKit/MitralKit.so | head -1)"
+echo
+echo "SaveData in pvpython (leaflet + chordae, Abaqus deck), median of 3:"
+echo
+echo "| leaflet nodes | elements | deck MB | SaveData s | SaveData MB/s |"
+echo "|---|---|---|---|---|"
+for k in $(seq 0 $((max < 3 ? max - 1 : 2))); do
+  read -r around down <<< "${sizes[$k]}"
+  read -r s mb rate elements <<< "$(pvpython "$root/scripts/benchmark_savedata.py" "$plugin" "$cloud" "$around" "$down" "$work/savedata.inp" 3 2>/dev/null | tail -1)"
+  echo "| $around x $down | $elements | $mb | $s | $rate |"
+done
