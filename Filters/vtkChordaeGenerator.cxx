@@ -81,32 +81,6 @@ int CountChordsCrossingLeaflet(vtkStaticCellLocator* locator,
 
 vtkChordaeGenerator::vtkChordaeGenerator() = default;
 
-void vtkChordaeGenerator::SetPapillaryMuscle1(double x, double y, double z)
-{
-  if (x != this->PapillaryMuscle1[0] || y != this->PapillaryMuscle1[1] ||
-      z != this->PapillaryMuscle1[2])
-  {
-    this->PapillaryMuscle1[0] = x;
-    this->PapillaryMuscle1[1] = y;
-    this->PapillaryMuscle1[2] = z;
-    this->AutoPlacePapillaryMuscles = false;
-    this->Modified();
-  }
-}
-
-void vtkChordaeGenerator::SetPapillaryMuscle2(double x, double y, double z)
-{
-  if (x != this->PapillaryMuscle2[0] || y != this->PapillaryMuscle2[1] ||
-      z != this->PapillaryMuscle2[2])
-  {
-    this->PapillaryMuscle2[0] = x;
-    this->PapillaryMuscle2[1] = y;
-    this->PapillaryMuscle2[2] = z;
-    this->AutoPlacePapillaryMuscles = false;
-    this->Modified();
-  }
-}
-
 int vtkChordaeGenerator::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");

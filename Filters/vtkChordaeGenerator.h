@@ -14,8 +14,8 @@
  * data: ChordCount, MainChordCount, SubChordCount, ChordLengthMin/Mean/Max and
  * MainChordLengthMin/Max (mm), PapillaryTip1/2 (the positions used).
  *
- * Topology: see mitral::BuildChordae. With AutoPlacePapillaryMuscles on (the default until a
- * position is set) the tips come from mitral::EstimatePapillaryTips.
+ * Topology: see mitral::BuildChordae. With AutoPlacePapillaryMuscles on (the default) the tips
+ * come from mitral::EstimatePapillaryTips; off, they are PapillaryMuscle1/2.
  */
 #ifndef vtkChordaeGenerator_h
 #define vtkChordaeGenerator_h
@@ -31,24 +31,18 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Tip of papillary muscle 1 (anterolateral, +θ side) and 2 (posteromedial), mm. Setting a
-  /// position different from the current one switches AutoPlacePapillaryMuscles off.
-  void SetPapillaryMuscle1(double x, double y, double z);
-  void SetPapillaryMuscle1(const double position[3])
-  {
-    this->SetPapillaryMuscle1(position[0], position[1], position[2]);
-  }
+  /// Tip of papillary muscle 1 (anterolateral, +θ side) and 2 (posteromedial), mm. Used only
+  /// while AutoPlacePapillaryMuscles is off; setting them leaves AutoPlacePapillaryMuscles as
+  /// it is (turn it off to use them).
+  vtkSetVector3Macro(PapillaryMuscle1, double);
   vtkGetVector3Macro(PapillaryMuscle1, double);
-  void SetPapillaryMuscle2(double x, double y, double z);
-  void SetPapillaryMuscle2(const double position[3])
-  {
-    this->SetPapillaryMuscle2(position[0], position[1], position[2]);
-  }
+  vtkSetVector3Macro(PapillaryMuscle2, double);
   vtkGetVector3Macro(PapillaryMuscle2, double);
   ///@}
 
   ///@{
-  /// Estimate both tips from the valve geometry instead of using PapillaryMuscle1/2. Default on.
+  /// Estimate both tips from the valve geometry instead of using PapillaryMuscle1/2. Default on;
+  /// only this property switches between the estimated and the set tips.
   vtkSetMacro(AutoPlacePapillaryMuscles, bool);
   vtkGetMacro(AutoPlacePapillaryMuscles, bool);
   vtkBooleanMacro(AutoPlacePapillaryMuscles, bool);

@@ -114,6 +114,21 @@ vtkSmartPointer<vtkDoubleArray> NewVectorArray(const char* name,
 
 vtkPointCloudToLeaflet::vtkPointCloudToLeaflet() = default;
 
+void vtkPointCloudToLeaflet::SetElementType(int type)
+{
+  if (type != TRIANGLE && type != QUAD)
+  {
+    vtkErrorMacro(<< "ElementType " << type << " is not one of 0 (Triangle) and 1 (Quad); it stays "
+                  << this->ElementType << ".");
+    return;
+  }
+  if (type != this->ElementType)
+  {
+    this->ElementType = type;
+    this->Modified();
+  }
+}
+
 void vtkPointCloudToLeaflet::SetNodePlacement(int placement)
 {
   if (placement != GRADED && placement != TRACED_POINTS)

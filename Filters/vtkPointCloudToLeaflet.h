@@ -58,8 +58,9 @@ public:
   ///@}
 
   ///@{
-  /// Element shape: TRIANGLE (default, two per grid quad) or QUAD.
-  vtkSetClampMacro(ElementType, int, TRIANGLE, QUAD);
+  /// Element shape: TRIANGLE (default, two per grid quad) or QUAD. An out-of-range value is
+  /// reported and ignored.
+  void SetElementType(int type);
   vtkGetMacro(ElementType, int);
   void SetElementTypeToTriangle() { this->SetElementType(TRIANGLE); }
   void SetElementTypeToQuad() { this->SetElementType(QUAD); }

@@ -188,6 +188,22 @@ vtkSlicerMarkupsReader::~vtkSlicerMarkupsReader()
   this->SetFileName(nullptr);
 }
 
+void vtkSlicerMarkupsReader::SetOutputCoordinateSystem(int system)
+{
+  if (system != LPS && system != RAS)
+  {
+    vtkErrorMacro(<< "OutputCoordinateSystem " << system
+                  << " is not one of 0 (LPS) and 1 (RAS); it stays " << this->OutputCoordinateSystem
+                  << ".");
+    return;
+  }
+  if (system != this->OutputCoordinateSystem)
+  {
+    this->OutputCoordinateSystem = system;
+    this->Modified();
+  }
+}
+
 int vtkSlicerMarkupsReader::CanReadFile(const char* name)
 {
   std::ifstream in(name ? name : "", std::ios::binary);

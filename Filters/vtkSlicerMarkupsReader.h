@@ -58,8 +58,9 @@ public:
   ///@}
 
   ///@{
-  /// Coordinate system of the output points: LPS (default) or RAS.
-  vtkSetClampMacro(OutputCoordinateSystem, int, LPS, RAS);
+  /// Coordinate system of the output points: LPS (default) or RAS. An out-of-range value is
+  /// reported and ignored.
+  void SetOutputCoordinateSystem(int system);
   vtkGetMacro(OutputCoordinateSystem, int);
   void SetOutputCoordinateSystemToLPS() { this->SetOutputCoordinateSystem(LPS); }
   void SetOutputCoordinateSystemToRAS() { this->SetOutputCoordinateSystem(RAS); }

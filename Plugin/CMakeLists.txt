@@ -1,13 +1,15 @@
+# The plugin: the filter module (MITRALKIT_MODULE_FILE) and the proxy definitions of its
+# filters (MITRALKIT_XML_DIR), both named by the top-level CMakeLists.txt.
 paraview_add_plugin(MitralKit
   VERSION "${PROJECT_VERSION}"
   MODULES MitralKit::Filters
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  MODULE_FILES "${MITRALKIT_MODULE_FILE}"
   SERVER_MANAGER_XML
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/PointCloudToLeaflet.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ChordaeGenerator.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ResectionClip.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/AbaqusWriter.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/ValveMetrics.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/CalculixResultsReader.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SlicerMarkupsReader.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../XML/SurfaceToPointCloud.xml")
+    "${MITRALKIT_XML_DIR}/PointCloudToLeaflet.xml"
+    "${MITRALKIT_XML_DIR}/ChordaeGenerator.xml"
+    "${MITRALKIT_XML_DIR}/ResectionClip.xml"
+    "${MITRALKIT_XML_DIR}/AbaqusWriter.xml"
+    "${MITRALKIT_XML_DIR}/ValveMetrics.xml"
+    "${MITRALKIT_XML_DIR}/CalculixResultsReader.xml"
+    "${MITRALKIT_XML_DIR}/SlicerMarkupsReader.xml"
+    "${MITRALKIT_XML_DIR}/SurfaceToPointCloud.xml")

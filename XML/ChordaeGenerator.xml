@@ -38,8 +38,10 @@
           (the papillary tip to leaflet distance, 22 +- 5 mm, Gade 2014 section 2.1.3). Should any
           chord then pass through the leaflet (a wide, dilated annulus), both tips are brought
           toward the valve axis in steps of 10 % until none does; CrossingChordCount (field data)
-          reports what remains. The tips move with the valve when the cloud is moved. Turn off to place the tips yourself; setting a tip position from
-          Python turns it off too.
+          reports what remains. The tips move with the valve when the cloud is moved. Turn off to
+          place the tips yourself with Papillary Muscle 1 and 2; setting a tip position does
+          not turn this off (from Python set AutoPlacePapillaryMuscles=0 as well), so a saved
+          state restores exactly what was chosen.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PapillaryMuscle1" command="SetPapillaryMuscle1"
@@ -47,7 +49,8 @@
         <DoubleRangeDomain name="range"/>
         <Documentation>
           Tip of the anterolateral papillary muscle (mm), on the +theta side (the commissure at
-          +90 degrees). Used when AutoPlacePapillaryMuscles is off; drag the handle in the view.
+          +90 degrees). Used only when AutoPlacePapillaryMuscles is off (setting it does not
+          turn that off); drag the handle in the view.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -58,8 +61,9 @@
         number_of_elements="3" default_values="0 0 0">
         <DoubleRangeDomain name="range"/>
         <Documentation>
-          Tip of the posteromedial papillary muscle (mm), on the -theta side. Used when
-          AutoPlacePapillaryMuscles is off; drag the handle in the view.
+          Tip of the posteromedial papillary muscle (mm), on the -theta side. Used only when
+          AutoPlacePapillaryMuscles is off (setting it does not turn that off); drag the handle
+          in the view.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

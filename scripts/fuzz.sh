@@ -4,6 +4,11 @@
 # the seed corpus. Exits non-zero on any crash, sanitizer report, leak, timeout or build error.
 #
 #   bash scripts/fuzz.sh [SECONDS] [WORKDIR]     # defaults: 60, build-fuzz/
+#   bash scripts/fuzz.sh replay [WORKDIR]        # each seed-corpus input once, seed 1
+#
+# Random fuzzing runs only here, on request. The replay is what ctest runs (fuzz.CorpusReplay):
+# every input of Testing/Fuzz/corpus once, in order, with a fixed seed and no mutation, so the
+# test does the same work on every run and a failure reproduces.
 #
 # Environment: FUZZ_CXX (default clang++-14), FUZZ_JOBS (parallel compiles, default nproc),
 # FUZZ_ARGS (extra libFuzzer flags). A crashing input is kept as WORKDIR/artifacts/crash-*;
@@ -14,8 +19,8 @@ seconds="${1:-60}"
 work="${2:-$root/build-fuzz}"
 cxx="${FUZZ_CXX:-clang++-14}"
 jobs="${FUZZ_JOBS:-$(nproc)}"
-if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
-  echo "fuzz.sh: SECONDS must be a positive whole number, got '$seconds'" >&2
+if [ "$seconds" != replay ] && { ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; }; then
+  echo "fuzz.sh: SECONDS must be a positive whole number or 'replay', got '$seconds'" >&2
   exit 2
 fi
 if ! command -v "$cxx" > /dev/null; then
@@ -27,7 +32,7 @@ work="$(cd "$work" && pwd)"
 
 # --- Build: the core sources and the target, each object rebuilt when it is older than its
 # source or than any core header.
-flags=(-std=c++17 -g -O1 -fno-omit-frame-pointer "-fsanitize=address,undefined"
+flags=(-std=c++17 -g -O1 -Wall -Wextra -fno-omit-frame-pointer "-fsanitize=address,undefined"
   -fno-sanitize-recover=all -I"$root/Filters/Core" -I/usr/include/eigen3)
 newest_header=""
 for header in "$root"/Filters/Core/*.h; do
@@ -63,13 +68,34 @@ binary="$work/FuzzValveCore"
 "$cxx" -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all "${objects[@]}" -o "$binary"
 echo "fuzz.sh: built $binary in $((SECONDS - build_start)) s"
 
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+
+# --- Replay: every seed input once (libFuzzer runs files given by name and does not mutate).
+if [ "$seconds" = replay ]; then
+  mapfile -t inputs < <(find "$root/Testing/Fuzz/corpus" -type f | LC_ALL=C sort)
+  if [ "${#inputs[@]}" -eq 0 ]; then
+    echo "fuzz.sh: no inputs in $root/Testing/Fuzz/corpus" >&2
+    exit 1
+  fi
+  log="$work/replay.log"
+  status=0
+  "$binary" -seed=1 -timeout=10 -rss_limit_mb=2048 "${inputs[@]}" > "$log" 2>&1 || status=$?
+  executed="$(grep -c '^Executed ' "$log" || true)"
+  if [ "$status" -ne 0 ] || [ "$executed" -ne "${#inputs[@]}" ]; then
+    tail -n 80 "$log" >&2
+    echo "fuzz.sh: FAILED replay (exit $status): $executed of ${#inputs[@]} inputs ran; log $log" >&2
+    exit 1
+  fi
+  echo "fuzz.sh: PASSED replay of ${#inputs[@]} corpus inputs (seed 1), no crash"
+  exit 0
+fi
+
 # --- Run on a fresh copy of the seed corpus (what it finds stays in WORKDIR/corpus).
 rm -rf "$work/corpus" "$work/artifacts"
 mkdir -p "$work/corpus" "$work/artifacts"
 cp "$root"/Testing/Fuzz/corpus/* "$work/corpus/"
 log="$work/fuzz.log"
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
 # shellcheck disable=SC2086 # FUZZ_ARGS is a list of flags
 "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \

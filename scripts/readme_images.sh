@@ -9,7 +9,13 @@ images="$root/docs/images"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$images"
-export PV_PLUGIN_PATH="$build/lib/paraview-5.11/plugins/MitralKit"
+# The plugin's folder is named after the ParaView it was built for: lib/paraview-X.Y/plugins.
+plugin_dir="$(find "$build/lib" -maxdepth 3 -type d -path '*/paraview-*/plugins/MitralKit' 2>/dev/null | head -n 1 || true)"
+if [ -z "$plugin_dir" ]; then
+  echo "readme_images.sh: no MitralKit plugin under $build/lib (build it with scripts/setup.sh)" >&2
+  exit 1
+fi
+export PV_PLUGIN_PATH="$plugin_dir"
 export MITRALKIT_TESTS="$root/Testing/Python" MITRALKIT_DATA="$root/Data"
 export MITRALKIT_GUI_MARKER="$work/gui.ok"
 xvfb-run -a -s "-screen 0 1600x1000x24" sh "$root/Testing/Python/gui_session.sh" \

@@ -10,7 +10,10 @@
 #include "vtkChordaeGenerator.h"
 #include "vtkPointCloudToLeaflet.h"
 #include "vtkResectionClip.h"
+#include "vtkSlicerMarkupsReader.h"
 #include "vtkValveMetrics.h"
+
+#include "DeckOptions.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
@@ -324,15 +327,20 @@ int main(int argc, char* argv[])
           Run<CG>(leaflet, [](CG* f) { f->SetBranchFraction(1.5); }),
           Expect::ErrorAndEmpty,
           "BranchFraction");
+    const Outcome high = Run<CG>(leaflet,
+                                 [](CG* f)
+                                 {
+                                   f->SetAutoPlacePapillaryMuscles(false);
+                                   f->SetPapillaryMuscle1(0, 8, 30);
+                                   f->SetPapillaryMuscle2(0, -8, -30);
+                                 });
     Check("chordae: a tip above the annulus",
-          Run<CG>(leaflet,
-                  [](CG* f)
-                  {
-                    f->SetPapillaryMuscle1(0, 8, 30);
-                    f->SetPapillaryMuscle2(0, -8, -30);
-                  }),
+          high,
           Expect::WarningAndValid,
-          "");
+          "on or above the annulus plane");
+    // The warning names the muscle above the plane, and only that one.
+    CHECK(high.Warning.find("PapillaryMuscle1 (") != std::string::npos &&
+          high.Warning.find("PapillaryMuscle2") == std::string::npos);
     vtkNew<vtkUnstructuredGrid> ghosts;
     ghosts->DeepCopy(leaflet);
     vtkNew<vtkUnsignedCharArray> ghost;
@@ -403,6 +411,102 @@ int main(int argc, char* argv[])
           { reader->GetOutput(), catcher->Error, catcher->Warning },
           Expect::ErrorAndEmpty,
           "Cannot open");
+  }
+
+  // --- Enumerated properties: a value outside the enumeration is an error naming it, and the
+  // property keeps its value (no silent choice of another one) -------------------------------
+  auto enumCase = [](const char* name,
+                     vtkObject* object,
+                     const std::function<void()>& setBad,
+                     const std::function<int()>& get,
+                     int kept,
+                     const std::string& text)
+  {
+    vtkNew<mitraltest::MessageCatcher> catcher;
+    catcher->Watch(object);
+    const vtkMTimeType before = object->GetMTime();
+    setBad();
+    ++Rows;
+    const bool ok = catcher->ErrorHas(text) && get() == kept && object->GetMTime() == before;
+    std::cout << (ok ? "ok   " : "FAIL ") << name << "\n";
+    if (!ok)
+    {
+      std::cerr << "  expected '" << text << "' and " << kept << " kept; error: '"
+                << catcher->Error << "'; value " << get() << "\n";
+    }
+    CHECK(ok);
+  };
+  {
+    vtkNew<PL> f;
+    f->SetElementTypeToQuad();
+    enumCase(
+      "leaflet: ElementType 2",
+      f,
+      [&] { f->SetElementType(2); },
+      [&] { return f->GetElementType(); },
+      PL::QUAD,
+      "ElementType 2 is not");
+    enumCase(
+      "leaflet: NodePlacement -1",
+      f,
+      [&] { f->SetNodePlacement(-1); },
+      [&] { return f->GetNodePlacement(); },
+      PL::GRADED,
+      "NodePlacement -1 is not");
+  }
+  {
+    vtkNew<RC> f;
+    f->SetTechniqueToTriangular();
+    enumCase(
+      "resection: Technique 5",
+      f,
+      [&] { f->SetTechnique(5); },
+      [&] { return f->GetTechnique(); },
+      RC::TRIANGULAR,
+      "Technique 5 is not");
+  }
+  {
+    vtkNew<vtkSlicerMarkupsReader> f;
+    enumCase(
+      "markups: OutputCoordinateSystem 2",
+      f,
+      [&] { f->SetOutputCoordinateSystem(2); },
+      [&] { return f->GetOutputCoordinateSystem(); },
+      vtkSlicerMarkupsReader::LPS,
+      "OutputCoordinateSystem 2 is not");
+  }
+  {
+    vtkNew<vtkAbaqusWriter> w;
+    w->SetDialect(vtkAbaqusWriter::CALCULIX);
+    const mitral::DeckOptions& o = w->GetDeckOptions();
+    enumCase(
+      "writer: Dialect 2",
+      w,
+      [&] { w->SetDialect(2); },
+      [&] { return w->GetDialect(); },
+      vtkAbaqusWriter::CALCULIX,
+      "Dialect 2 is not");
+    enumCase(
+      "writer: BoundaryFixity 3",
+      w,
+      [&] { w->SetBoundaryFixity(3); },
+      [&] { return o.Fixity == mitral::BoundaryFixity::Encastre ? 1 : 0; },
+      0,
+      "BoundaryFixity 3 is not");
+    enumCase(
+      "writer: StepProcedure -1",
+      w,
+      [&] { w->SetStepProcedure(-1); },
+      [&] { return o.Procedure == mitral::StepProcedure::Implicit ? 1 : 0; },
+      0,
+      "StepProcedure -1 is not");
+    enumCase(
+      "writer: CalculixLeafletLaw 7",
+      w,
+      [&] { w->SetCalculixLeafletLaw(7); },
+      [&] { return o.CalculixLaw == mitral::CalculixLeafletLaw::NeoHooke ? 0 : 1; },
+      1,
+      "CalculixLeafletLaw 7 is not");
   }
 
   // --- AbaqusWriter: a failed write never leaves a partial deck or damages an existing one ---
@@ -476,8 +580,14 @@ int main(int argc, char* argv[])
   {
     const Outcome outcome = Write(valve, folder + "/no/such/folder/valve.inp");
     ++Rows;
-    CHECK(outcome.Error.find("no/such/folder") != std::string::npos);
-    std::cout << "ok   writer: an unwritable path\n";
+    const bool ok = outcome.Error.find("no/such/folder") != std::string::npos &&
+                    outcome.Error.find("No such file or directory") != std::string::npos;
+    std::cout << (ok ? "ok   " : "FAIL ") << "writer: an unwritable path\n";
+    if (!ok)
+    {
+      std::cerr << "  error: '" << outcome.Error << "'\n";
+    }
+    CHECK(ok);
   }
   {
     // Ghost cells are not written twice.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkChordaeGenerator on the sample valves: the thesis's counts, shared nodes, exact tips and
-// branch nodes, published lengths, idempotence, other resolutions and bad input.
+// branch nodes, published lengths, idempotence, automatic and set tips, other resolutions and
+// bad input.
 #include "AnalyticValve.h"
 #include "FilterTestUtilities.h"
 #include "TestHarness.h"
@@ -15,6 +16,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -29,6 +31,7 @@ using mitraltest::FieldValue;
 namespace
 {
 std::string DataDir;
+using Point3Array = std::array<double, 3>;
 
 /// The two papillary tips documented beside a sample cloud.
 bool ReadTips(const std::string& path, double tips[2][3])
@@ -85,9 +88,9 @@ vtkSmartPointer<vtkUnstructuredGrid> Chordae(vtkDataObject* mesh,
   chordae->SetInputData(mesh);
   if (tips)
   {
+    chordae->SetAutoPlacePapillaryMuscles(false);
     chordae->SetPapillaryMuscle1(tips[0]);
     chordae->SetPapillaryMuscle2(tips[1]);
-    CHECK(!chordae->GetAutoPlacePapillaryMuscles());
   }
   chordae->SetMainChordGroupSize(group);
   chordae->SetElementsPerChord(elements);
@@ -210,6 +213,79 @@ void TestSampleValve(const std::string& name)
   CHECK(FieldValue(automatic, "MainChordLengthMax") <= 29.0);
 }
 
+/// The tip the output reports (field data PapillaryTip1/2), k = 1 or 2.
+Point3Array ReportedTip(vtkUnstructuredGrid* mesh, int k)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Point3Array tip{ { nan, nan, nan } };
+  vtkDataArray* array =
+    mesh->GetFieldData()->GetArray(k == 1 ? "PapillaryTip1" : "PapillaryTip2");
+  if (array && array->GetNumberOfComponents() == 3)
+  {
+    array->GetTuple(0, tip.data());
+  }
+  return tip;
+}
+
+/// Only AutoPlacePapillaryMuscles chooses between the estimated and the set tips: setting the
+/// tips leaves it as it is, in either order of the calls.
+void TestTipsAndAutoPlacement()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> leaflet =
+    Leaflet(mitraltest::ReadCloudCsv(DataDir + "/normal_valve.csv"));
+  vtkSmartPointer<vtkUnstructuredGrid> automatic = Chordae(leaflet);
+  const Point3Array auto1 = ReportedTip(automatic, 1);
+  const Point3Array auto2 = ReportedTip(automatic, 2);
+  const Point3Array set1{ { 2.0, 9.0, -24.0 } };
+  const Point3Array set2{ { 2.0, -9.0, -24.0 } };
+  CHECK(auto1 != set1 && auto2 != set2);
+
+  vtkNew<vtkChordaeGenerator> chordae;
+  chordae->SetInputData(leaflet);
+  chordae->SetPapillaryMuscle1(set1.data());
+  chordae->SetPapillaryMuscle2(set2[0], set2[1], set2[2]);
+  CHECK(chordae->GetAutoPlacePapillaryMuscles());
+  chordae->Update();
+  CHECK(ReportedTip(chordae->GetOutput(), 1) == auto1);
+  CHECK(ReportedTip(chordae->GetOutput(), 2) == auto2);
+
+  chordae->SetAutoPlacePapillaryMuscles(false);
+  chordae->Update();
+  CHECK(ReportedTip(chordae->GetOutput(), 1) == set1);
+  CHECK(ReportedTip(chordae->GetOutput(), 2) == set2);
+  vtkDataArray* tipSet = chordae->GetOutput()->GetPointData()->GetArray("NSET_PAPILLARY_1");
+  bool tipNodeAtSet = false;
+  for (vtkIdType p = 0; tipSet && p < chordae->GetOutput()->GetNumberOfPoints(); ++p)
+  {
+    if (tipSet->GetComponent(p, 0) == 1)
+    {
+      const double* x = chordae->GetOutput()->GetPoint(p);
+      tipNodeAtSet = x[0] == set1[0] && x[1] == set1[1] && x[2] == set1[2];
+    }
+  }
+  CHECK(tipNodeAtSet);
+
+  // Back on: the estimate again, and the set tips are kept for later.
+  chordae->SetAutoPlacePapillaryMuscles(true);
+  chordae->Update();
+  CHECK(ReportedTip(chordae->GetOutput(), 1) == auto1);
+  CHECK(ReportedTip(chordae->GetOutput(), 2) == auto2);
+  double kept[3];
+  chordae->GetPapillaryMuscle1(kept);
+  CHECK(kept[0] == set1[0] && kept[1] == set1[1] && kept[2] == set1[2]);
+
+  // Off first, then the tips: used as set.
+  vtkNew<vtkChordaeGenerator> manual;
+  manual->SetInputData(leaflet);
+  manual->AutoPlacePapillaryMusclesOff();
+  manual->SetPapillaryMuscle1(set1.data());
+  manual->SetPapillaryMuscle2(set2.data());
+  manual->Update();
+  CHECK(!manual->GetAutoPlacePapillaryMuscles());
+  CHECK(ReportedTip(manual->GetOutput(), 1) == set1);
+  CHECK(ReportedTip(manual->GetOutput(), 2) == set2);
+}
+
 void TestOtherResolution()
 {
   // 48 x 12 analytic cloud at 96 x 23: 96 free-edge nodes = 19 runs of 5 and one of 1.
@@ -279,6 +355,7 @@ int main(int argc, char* argv[])
   {
     TestSampleValve(name);
   }
+  TestTipsAndAutoPlacement();
   TestOtherResolution();
   TestBadInput();
   return mitraltest::Finish("TestChordaeGeneratorFilter");

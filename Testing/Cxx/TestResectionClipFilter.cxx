@@ -178,7 +178,16 @@ void CheckResection(const std::string& name,
   const long n1 = CountMembers(out->GetPointData(), "NSET_CUT_EDGE_1");
   const long n2 = CountMembers(out->GetPointData(), "NSET_CUT_EDGE_2");
   const double pairs = FieldValue(out, "SuturePairCount");
-  CHECK(n1 > 3 && n1 == pairs && (n2 == pairs || (wedge && n2 == pairs)));
+  // Both sides carry one node per pair. The two cuts of a quadrangular resection share no node;
+  // a wedge's sides share at most its apex (none where the planes meet between nodes and the
+  // cut edge breaks into two chains there).
+  long onBoth = 0;
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    onBoth += e1->GetComponent(p, 0) == 1 && e2->GetComponent(p, 0) == 1;
+  }
+  CHECK(n1 > 3 && n1 == pairs && n2 == pairs);
+  CHECK(onBoth <= (wedge ? 1 : 0));
   double offFace = 0.0;
   std::vector<Point3> moved1;
   std::vector<Point3> moved2;
@@ -252,7 +261,6 @@ void CheckResection(const std::string& name,
   const long freeEdge = CountMembers(chordae->GetPointData(), "NSET_FREE_EDGE");
   CHECK(FieldValue(chordae, "ChordCount") == freeEdge);
   vtkDataArray* free = chordae->GetPointData()->GetArray("NSET_FREE_EDGE");
-  vtkDataArray* leafletSet = chordae->GetCellData()->GetArray("ELSET_ANTERIOR");
   std::vector<char> leafletNode(static_cast<std::size_t>(chordae->GetNumberOfPoints()), 0);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < chordae->GetNumberOfCells(); ++c)
@@ -281,7 +289,35 @@ void CheckResection(const std::string& name,
     }
   }
   CHECK(attachedOffFreeEdge == 0);
-  CHECK(leafletSet != nullptr);
+
+  // The leaflet's element sets pass through the chordae unchanged: the same shells, and no
+  // chordae element among them.
+  for (const char* s : { "ELSET_ANTERIOR", "ELSET_POSTERIOR", "ELSET_P2" })
+  {
+    vtkDataArray* before = out->GetCellData()->GetArray(s);
+    vtkDataArray* after = chordae->GetCellData()->GetArray(s);
+    CHECK(before && after);
+    if (!before || !after)
+    {
+      continue;
+    }
+    long moved = 0;
+    long onChordae = 0;
+    for (vtkIdType c = 0; c < chordae->GetNumberOfCells(); ++c)
+    {
+      const bool member = after->GetComponent(c, 0) == 1;
+      if (chordae->GetCellType(c) == VTK_LINE)
+      {
+        onChordae += member;
+      }
+      else
+      {
+        moved += c >= out->GetNumberOfCells() || member != (before->GetComponent(c, 0) == 1);
+      }
+    }
+    CHECK(moved == 0 && onChordae == 0);
+    CHECK(CountMembers(chordae->GetCellData(), s) == CountMembers(out->GetCellData(), s));
+  }
 }
 
 void TestSampleValve(const std::string& name)

@@ -104,18 +104,6 @@ vtkSmartPointer<vtkPolyData> Triangles(vtkDataSet* mesh,
   return data;
 }
 
-std::vector<Point3> PointsOf(vtkDataSet* data)
-{
-  std::vector<Point3> points;
-  for (vtkIdType k = 0; k < data->GetNumberOfPoints(); ++k)
-  {
-    double x[3];
-    data->GetPoint(k, x);
-    points.emplace_back(x[0], x[1], x[2]);
-  }
-  return points;
-}
-
 using mitraltest::WorstDistance;
 
 vtkSmartPointer<vtkUnstructuredGrid> Leaflet(vtkDataObject* cloud,

@@ -1,9 +1,48 @@
 # pvpython, pvbatch, MPI and GUI tests. Each gets the plugin path and the data folder.
 find_program(PVPYTHON pvpython REQUIRED)
 find_program(PVBATCH pvbatch REQUIRED)
-find_program(XVFB_RUN xvfb-run REQUIRED)
-find_program(MPIRUN mpirun REQUIRED)
-find_program(PARAVIEW_GUI paraview REQUIRED)
+
+# Programs only some tests need. scripts/setup.sh installs them all, so CI runs every test; on
+# a machine without one the tests that need it are added DISABLED (ctest reports them as
+# "Not Run (Disabled)") and configuring names each such test and what it lacks.
+find_program(XVFB_RUN xvfb-run DOC "xvfb-run, for the tests that render (pvbatch.Demo, gui.Smoke)")
+find_program(MPIRUN mpirun DOC "mpirun, for the mpi.* tests")
+find_program(PARAVIEW_GUI paraview DOC "the ParaView GUI, for gui.Smoke")
+find_program(IMAGEMAGICK_IMPORT import DOC "ImageMagick's import, for gui.Smoke's screen capture")
+find_program(CCX ccx DOC "CalculiX ccx, for the ccx.* tests, pvbatch.Demo and README example 3")
+set(program_xvfb-run XVFB_RUN)
+set(program_mpirun MPIRUN)
+set(program_paraview PARAVIEW_GUI)
+set(program_import IMAGEMAGICK_IMPORT)
+set(program_ccx CCX)
+
+# mitral_requires(TEST PROGRAM...): TEST is disabled, saying why, when a PROGRAM is missing.
+function(mitral_requires test)
+  set(missing "")
+  foreach(program IN LISTS ARGN)
+    if(NOT ${program_${program}})
+      list(APPEND missing "${program}")
+    endif()
+  endforeach()
+  if(missing)
+    list(JOIN missing ", " missing)
+    set_tests_properties(${test} PROPERTIES DISABLED TRUE)
+    message(STATUS "${test} is disabled: ${missing} not found")
+  endif()
+endfunction()
+
+# Every deck written by the tests that run, for decks.AllReadByMeshio. mitral_writes_decks(TEST
+# FILE...) makes TEST a setup test of the fixture written_decks and adds its FILEs to the list;
+# a disabled TEST adds nothing.
+set(written_decks "")
+function(mitral_writes_decks test)
+  get_test_property(${test} DISABLED disabled)
+  if(disabled)
+    return()
+  endif()
+  set_property(TEST ${test} APPEND PROPERTY FIXTURES_SETUP written_decks)
+  set(written_decks ${written_decks} ${ARGN} PARENT_SCOPE)
+endfunction()
 
 set(plugin "${MITRALKIT_PLUGIN_DIR}/MitralKit.so")
 set(here "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -35,8 +74,19 @@ mitral_python_test(pvpython.Leaflet COMMAND "${PVPYTHON}" "${here}/TestLeafletPv
 mitral_python_test(pvpython.ResectionChain COMMAND "${PVPYTHON}" "${here}/TestResectionChainPvpython.py")
 mitral_python_test(pvpython.AbaqusWriter COMMAND "${PVPYTHON}" "${here}/TestAbaqusWriterPvpython.py")
 mitral_python_test(pvpython.State COMMAND "${PVPYTHON}" "${here}/TestStatePvpython.py")
+# A full disk and a read-only folder: on tmpfs mounts where this machine allows them, and the
+# ways that need no mount (a file-size limit; a folder that cannot take a file) in any case.
 mitral_python_test(pvpython.NoLostData COMMAND "${PVPYTHON}" "${here}/TestNoLostData.py")
-mitral_python_test(pvpython.ReadmeExamples COMMAND "${PVPYTHON}" "${here}/TestReadmeExamples.py" "${PROJECT_SOURCE_DIR}" "${PVPYTHON}" "${plugin}")
+mitral_python_test(pvpython.NoLostDataNoMount COMMAND "${PVPYTHON}" "${here}/TestNoLostData.py"
+  ENV "MITRALKIT_NO_MOUNT=1")
+# The README's examples; without ccx the one that solves a deck is left out, and says so.
+mitral_python_test(pvpython.ReadmeExamples COMMAND "${PVPYTHON}" "${here}/TestReadmeExamples.py" "${PROJECT_SOURCE_DIR}" "${PVPYTHON}" "${plugin}" "${CCX}")
+# ChordaeGenerator's papillary properties survive a saved and reloaded state: two pvpython
+# sessions, one saving, one loading.
+set(state_dir "${CMAKE_CURRENT_BINARY_DIR}/chordae_state")
+mitral_python_test(pvpython.ChordaeStateRoundTrip
+  COMMAND sh -c "rm -rf '${state_dir}' && mkdir -p '${state_dir}' && '${PVPYTHON}' '${here}/TestChordaeStateRoundTrip.py' save '${state_dir}' && '${PVPYTHON}' '${here}/TestChordaeStateRoundTrip.py' load '${state_dir}'"
+  ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}")
 
 # Main-job demo under pvbatch (rendering needs X, hence xvfb-run), then a check of its files.
 set(demo_out "${CMAKE_CURRENT_BINARY_DIR}/demo")
@@ -45,11 +95,15 @@ mitral_python_test(pvbatch.Demo
   ENV "PV_PLUGIN_PATH=${MITRALKIT_PLUGIN_DIR}"
   TIMEOUT 180)
 set_tests_properties(pvbatch.Demo PROPERTIES RESOURCE_LOCK xserver)
+mitral_requires(pvbatch.Demo xvfb-run ccx)
+mitral_writes_decks(pvbatch.Demo
+  "${demo_out}/valve.inp" "${demo_out}/repaired_valve.inp" "${demo_out}/repaired_valve_ccx.inp")
 
 # Two MPI ranks with ParaView's distributed pipeline; TIMEOUT guards against a spinning rank.
 mitral_python_test(mpi.Leaflet2Ranks
   COMMAND "${MPIRUN}" --allow-run-as-root --oversubscribe -np 2 "${PVBATCH}" "${here}/TestMpiLeaflet.py"
   TIMEOUT 120)
+mitral_requires(mpi.Leaflet2Ranks mpirun)
 
 # GUI smoke test: the real paraview client under Xvfb with the plugin auto-loaded; the
 # start-up script checks and renders, then the whole screen is captured and checked.
@@ -58,8 +112,10 @@ set(gui_shot "${CMAKE_CURRENT_BINARY_DIR}/gui_smoke_screen.png")
 mitral_python_test(gui.Smoke
   COMMAND sh -c "${XVFB_RUN} -a -n $(($$ % 500 + 100)) -s '-screen 0 1600x1000x24' sh '${here}/gui_session.sh' '${PARAVIEW_GUI}' '${here}/TestGuiSmoke.py' '${marker}' '${gui_shot}' && '${PVPYTHON}' '${here}/CheckScreenshot.py' '${gui_shot}' '${marker}.png'"
   ENV "PV_PLUGIN_PATH=${MITRALKIT_PLUGIN_DIR}" "MITRALKIT_GUI_MARKER=${marker}"
+      "MITRALKIT_IMPORT=${IMAGEMAGICK_IMPORT}"
   TIMEOUT 180)
 set_tests_properties(gui.Smoke PROPERTIES RESOURCE_LOCK xserver)
+mitral_requires(gui.Smoke xvfb-run paraview import)
 # Under MPI no rank may report an error: the empty ranks must pass quietly.
 set_tests_properties(mpi.Leaflet2Ranks PROPERTIES
   FAIL_REGULAR_EXPRESSION "Traceback|ERROR:|AssertionError|ERR\\|")
@@ -72,37 +128,63 @@ mitral_python_test(mpi.DistributedDeck
 
 # A cohort spread over two ranks (pvbatch --symmetric) gives the serial run's decks and metrics.
 set(cohort "${CMAKE_CURRENT_BINARY_DIR}/cohort")
+set(cohort_procedures none quadrangular-P2 triangular-A2)
+list(JOIN cohort_procedures "," procedures)
 mitral_python_test(mpi.Cohort2Ranks
-  COMMAND sh -c "rm -rf '${cohort}' && '${MPIRUN}' --allow-run-as-root --oversubscribe -np 2 '${PVBATCH}' --symmetric '${PROJECT_SOURCE_DIR}/scripts/cohort.py' --clouds '${PROJECT_SOURCE_DIR}/Data' --out '${cohort}/parallel' && '${PVPYTHON}' '${PROJECT_SOURCE_DIR}/scripts/cohort.py' --clouds '${PROJECT_SOURCE_DIR}/Data' --out '${cohort}/serial' && '${PVPYTHON}' '${here}/TestCohortResults.py' '${cohort}/parallel' '${cohort}/serial' 9"
+  COMMAND sh -c "rm -rf '${cohort}' && '${MPIRUN}' --allow-run-as-root --oversubscribe -np 2 '${PVBATCH}' --symmetric '${PROJECT_SOURCE_DIR}/scripts/cohort.py' --clouds '${PROJECT_SOURCE_DIR}/Data' --procedures ${procedures} --out '${cohort}/parallel' && '${PVPYTHON}' '${PROJECT_SOURCE_DIR}/scripts/cohort.py' --clouds '${PROJECT_SOURCE_DIR}/Data' --procedures ${procedures} --out '${cohort}/serial' && '${PVPYTHON}' '${here}/TestCohortResults.py' '${cohort}/parallel' '${cohort}/serial' 9"
   ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}"
   TIMEOUT 180)
 set_tests_properties(mpi.DistributedDeck mpi.Cohort2Ranks PROPERTIES
   FAIL_REGULAR_EXPRESSION "Traceback|ERROR:|AssertionError|ERR\\|")
+mitral_requires(mpi.DistributedDeck mpirun)
+mitral_requires(mpi.Cohort2Ranks mpirun)
+mitral_writes_decks(mpi.DistributedDeck "${dist}/parallel.inp" "${dist}/parallel_ccx.inp"
+  "${dist}/serial.inp" "${dist}/serial_ccx.inp")
+# cohort.py writes one deck per cloud in Data/ and procedure given, on each side.
+file(GLOB cohort_clouds CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Data/*.csv")
+set(cohort_decks "")
+foreach(cloud IN LISTS cohort_clouds)
+  get_filename_component(valve "${cloud}" NAME_WE)
+  foreach(procedure IN LISTS cohort_procedures)
+    foreach(side parallel serial)
+      list(APPEND cohort_decks "${cohort}/${side}/${valve}_${procedure}.inp")
+    endforeach()
+  endforeach()
+endforeach()
+mitral_writes_decks(mpi.Cohort2Ranks ${cohort_decks})
 
 # CalculiX really solves the decks: the three sample valves, intact and after a P2 resection.
 # ccx must print "Job finished", every suture pair close (< 1e-3 mm) and the pressure step reach
-# its full load (run_ccx_check.py); the decks are written once by a fixture.
-find_program(CCX ccx REQUIRED)
+# its full load (run_ccx_check.py); the decks are written once by a fixture (which needs no ccx).
 set(decks "${CMAKE_CURRENT_BINARY_DIR}/sample_decks")
-mitral_python_test(ccx.WriteSampleDecks COMMAND "${PVPYTHON}" "${here}/WriteSampleDecks.py" "${decks}")
+mitral_python_test(ccx.WriteSampleDecks
+  COMMAND sh -c "rm -rf '${decks}' && '${PVPYTHON}' '${here}/WriteSampleDecks.py' '${decks}'")
 set_tests_properties(ccx.WriteSampleDecks PROPERTIES FIXTURES_SETUP sample_decks)
+set(sample_decks "")
 foreach(case normal_valve dilated_annulus p2_prolapse)
   foreach(variant "" "_p2_resection")
+    list(APPEND sample_decks "${decks}/${case}${variant}.inp")
     add_test(NAME ccx.${case}${variant}
       COMMAND /usr/bin/python3 "${here}/run_ccx_check.py" "${decks}/${case}${variant}.inp" --ccx "${CCX}" --timeout 900)
     set_tests_properties(ccx.${case}${variant} PROPERTIES
       FIXTURES_REQUIRED sample_decks TIMEOUT 960 PASS_REGULAR_EXPRESSION "PASSED" LABELS ccx)
+    mitral_requires(ccx.${case}${variant} ccx)
   endforeach()
 endforeach()
+mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
+set(reader_dir "${CMAKE_CURRENT_BINARY_DIR}/reader_check")
 mitral_python_test(ccx.ResultsReader
-  COMMAND "${PVPYTHON}" "${here}/TestCalculixReader.py" "${CMAKE_CURRENT_BINARY_DIR}/reader_check"
+  COMMAND sh -c "rm -rf '${reader_dir}' && '${PVPYTHON}' '${here}/TestCalculixReader.py' '${reader_dir}'"
   TIMEOUT 600)
+mitral_requires(ccx.ResultsReader ccx)
+mitral_writes_decks(ccx.ResultsReader "${reader_dir}/reader_check.inp")
 
-# Deck validity: after the tests that write decks, every .inp they left is read by meshio.
-add_test(NAME decks.AllReadByMeshio COMMAND /usr/bin/python3 "${here}/CheckAllDecks.py" "${CMAKE_CURRENT_BINARY_DIR}" 20)
+# Deck validity: every deck the tests of this run wrote (the fixture written_decks, named file
+# by file) is read by meshio.
+add_test(NAME decks.AllReadByMeshio
+  COMMAND /usr/bin/python3 "${here}/CheckAllDecks.py" ${written_decks})
 set_tests_properties(decks.AllReadByMeshio PROPERTIES
-  DEPENDS "pvbatch.Demo;mpi.DistributedDeck;mpi.Cohort2Ranks;ccx.WriteSampleDecks;ccx.ResultsReader"
-  PASS_REGULAR_EXPRESSION "PASSED" TIMEOUT 300)
+  FIXTURES_REQUIRED written_decks PASS_REGULAR_EXPRESSION "PASSED" TIMEOUT 300)
 
 # Import from 3D Slicer: .mrk.json through OpenDataFile, STL + annulus -> cloud -> leaflet.
 mitral_python_test(pvpython.SlicerImport COMMAND "${PVPYTHON}" "${here}/TestSlicerImportPvpython.py")

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
-"""Every deck the test suite wrote (every .inp under the build's Testing folder) is read by
-meshio, an independent reader that resolves every set id against the nodes and elements, and
-holds nodes and elements. CalculiX-dialect decks of the sample valves are solved by the ccx.*
-tests; Abaqus-dialect decks use the Fung law and general contact, which ccx cannot run.
+"""Every deck the test suite wrote in this run is read by meshio, an independent reader that
+resolves every set id against the nodes and elements, and holds nodes and elements. ctest runs
+it as decks.AllReadByMeshio, after the tests of the fixture `written_decks`, on exactly the
+files those tests write (Testing/Python/CMakeLists.txt names them); a named deck that is missing
+fails. CalculiX-dialect decks of the sample valves are solved by the ccx.* tests; Abaqus-dialect
+decks use the Fung law and general contact, which ccx cannot run.
 
-    /usr/bin/python3 CheckAllDecks.py FOLDER [MINIMUM_DECKS]
+    /usr/bin/python3 CheckAllDecks.py DECK...
 """
 import io
 import os
@@ -16,10 +18,15 @@ from meshio.abaqus._abaqus import read_buffer  # noqa: E402
 
 
 def main():
-    folder, minimum = sys.argv[1], int(sys.argv[2]) if len(sys.argv) > 2 else 1
-    decks = sorted(os.path.join(d, f) for d, _, files in os.walk(folder) for f in files if f.endswith(".inp"))
+    decks = sys.argv[1:]
+    if not decks:
+        print("FAILED: no decks named")
+        return 1
     bad = []
     for deck in decks:
+        if not os.path.isfile(deck):
+            bad.append("%s: was not written" % deck)
+            continue
         with open(deck) as handle:
             text, _ = without_springs(handle.read())
         try:
@@ -29,11 +36,11 @@ def main():
                 bad.append("%s: %d nodes, %d elements" % (deck, len(mesh.points), elements))
         except Exception as error:  # meshio raises on any inconsistency
             bad.append("%s: %s" % (deck, error))
-    print("%d decks read by meshio" % len(decks))
+    print("%d decks named, %d read by meshio" % (len(decks), len(decks) - len(bad)))
     for line in bad:
         print("BAD", line)
-    if bad or len(decks) < minimum:
-        print("FAILED: %d bad decks, %d found (at least %d expected)" % (len(bad), len(decks), minimum))
+    if bad:
+        print("FAILED: %d of %d decks missing or unreadable" % (len(bad), len(decks)))
         return 1
     print("PASSED")
     return 0

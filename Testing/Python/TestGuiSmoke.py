@@ -6,7 +6,7 @@ import os
 import sys
 sys.path.insert(0, os.environ["MITRALKIT_TESTS"])  # no __file__ in a GUI start-up script
 import mitraltest
-from mitraltest import check, field
+from mitraltest import check, field, members
 
 
 def main():
@@ -34,8 +34,16 @@ def main():
 
     repaired = mitraltest.fetch(chordae)
     check(field(repaired, "SuturePairCount") > 3, "the GUI resection made no suture pairs")
-    check(field(repaired, "ChordCount") == field(repaired, "ChordCount") and
-          field(repaired, "ChordCount") > 100, "chordae missing after the resection")
+    # Every free-edge node of the repaired leaflet gets exactly one chord, each of
+    # ElementsPerChord truss elements: counted from the sets, not from the filter's own figure.
+    chords = field(repaired, "ChordCount")
+    free_edge = members(repaired.GetPointData(), "NSET_FREE_EDGE")
+    trusses = (members(repaired.GetCellData(), "ELSET_CHORDAE_MAIN") +
+               members(repaired.GetCellData(), "ELSET_CHORDAE_SUB"))
+    check(free_edge > 100 and chords == free_edge,
+          "%s chords on %d free-edge nodes after the resection" % (chords, free_edge))
+    check(trusses == chords * chordae.ElementsPerChord,
+          "%d truss elements for %s chords of %d elements" % (trusses, chords, chordae.ElementsPerChord))
     tip = repaired.GetFieldData().GetArray("PapillaryTip1").GetTuple3(0)
     check(tip[2] < -15.0, "automatic papillary placement was switched off by the GUI: %s" % (tip,))
     picture = marker + ".png"
