@@ -7,7 +7,8 @@ set(classes
   vtkValveMetrics
   vtkCalculixResultsReader
   vtkSlicerMarkupsReader
-  vtkSurfaceToPointCloud)
+  vtkSurfaceToPointCloud
+  vtkValveClosure)
 
 vtk_module_add_module(MitralKit::Filters
   CLASSES ${classes}

@@ -7,7 +7,8 @@ MPI ranks.
 Every rank runs this script (`--symmetric`) and takes the cases k with k % ranks == rank; each
 case is a plain VTK pipeline of MitralKit's filters (no ParaView proxies, so ranks never wait
 on each other): cloud CSV -> PointCloudToLeaflet -> [ResectionClip] -> ChordaeGenerator ->
-AbaqusWriter (deck) and ValveMetrics. Rank 0 gathers the metrics into one CSV. The same script
+AbaqusWriter (deck), ValveMetrics and ValveClosure (its table as closed.<Measure> columns;
+--no-closure leaves it out). Rank 0 gathers the metrics into one CSV. The same script
 runs serially under pvpython, and under any MPI launcher that starts pvbatch --symmetric.
 Needs PYTHONPATH to hold build/lib/python (the `mitralkit` package).
 """
@@ -59,7 +60,7 @@ def resection(filters, procedure):
     return clip
 
 
-def run_case(filters, cloud_path, procedure, out, dialect, resolution):
+def run_case(filters, cloud_path, procedure, out, dialect, resolution, closure=True):
     started = time.perf_counter()
     leaflet = filters.vtkPointCloudToLeaflet()
     leaflet.SetInputData(read_cloud(cloud_path))
@@ -89,10 +90,20 @@ def run_case(filters, cloud_path, procedure, out, dialect, resolution):
     metrics.SetInputConnection(chordae.GetOutputPort())
     metrics.Update()
     table = metrics.GetOutput()
-    row = {"valve": valve, "procedure": procedure, "deck": deck,
-           "seconds": "%.4f" % (time.perf_counter() - started)}
+    row = {"valve": valve, "procedure": procedure, "deck": deck}
     for r in range(table.GetNumberOfRows()):
         row[table.GetValueByName(r, "Measure").ToString()] = "%.6g" % table.GetValueByName(r, "Value").ToDouble()
+    if closure:
+        # Does it close? ValveClosure at full pressure; its rows as closed.<Measure>.
+        closed = filters.vtkValveClosure()
+        closed.SetInputConnection(chordae.GetOutputPort())
+        closed.Update()
+        table = closed.GetOutputDataObject(1)
+        for r in range(table.GetNumberOfRows()):
+            name = table.GetValueByName(r, "Measure").ToString()
+            if name != "SolveTime":
+                row["closed." + name] = "%.6g" % table.GetValueByName(r, "Value").ToDouble()
+    row["seconds"] = "%.4f" % (time.perf_counter() - started)
     return row
 
 
@@ -103,6 +114,8 @@ def main():
                         help="comma-separated list of: " + ", ".join(PROCEDURES))
     parser.add_argument("--out", required=True, help="output folder for decks and metrics.csv")
     parser.add_argument("--dialect", default="Abaqus", choices=["Abaqus", "CalculiX"])
+    parser.add_argument("--no-closure", action="store_true",
+                        help="leave out ValveClosure (the closed.* columns)")
     parser.add_argument("--resolution", default="120x15",
                         help="leaflet nodes around x from annulus to free edge (default 120x15)")
     args = parser.parse_args()
@@ -115,7 +128,7 @@ def main():
     cases = [(c, p) for c in clouds for p in procedures]
     os.makedirs(args.out, exist_ok=True)
     started = time.perf_counter()
-    rows = [run_case(filters, c, p, args.out, args.dialect, resolution)
+    rows = [run_case(filters, c, p, args.out, args.dialect, resolution, not args.no_closure)
             for k, (c, p) in enumerate(cases) if k % ranks == rank]
     part = os.path.join(args.out, ".metrics.rank%d.csv" % rank)
     with open(part, "w", newline="") as handle:

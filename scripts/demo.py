@@ -3,8 +3,9 @@
 sample valve (ordered TEE cloud, CSV) -> PointCloudToLeaflet -> ChordaeGenerator
 -> ResectionClip (P2 quadrangular) -> ChordaeGenerator on the repaired leaflet
 -> Abaqus deck + CalculiX deck -> ccx (suture step, then systolic pressure)
--> CalculixResultsReader -> ValveMetrics -> meshes (.vtu), decks (.inp), results (.frd),
-screenshots (segments, repair, von Mises stress) and the valve measures (CSV).
+-> CalculixResultsReader -> ValveMetrics, and ValveClosure before and after the repair (does it
+close?) -> meshes (.vtu), decks (.inp), results (.frd), screenshots (segments, repair, von Mises
+stress), the valve measures and the closure measures (CSV).
 
     PV_PLUGIN_PATH=$(echo build/lib/paraview-*/plugins/MitralKit) \\
       xvfb-run -a pvbatch scripts/demo.py --case Data/p2_prolapse.csv --out out/p2_prolapse
@@ -22,6 +23,8 @@ from paraview.simple import *  # noqa: F401,F403
 
 
 SEGMENTS = ["A1", "A2", "A3", "P1", "P2", "P3"]
+CLOSURE_MEASURES = ["Converged", "PressureReached", "CoaptationArea", "CoaptationHeightMean",
+                    "RegurgitantOrificeArea", "ProlapseHeightP2", "MaxMembraneStress", "SolveTime"]
 MEASURES = ["AnnulusPerimeter", "FreeEdgePerimeter", "LeafletArea", "MinimumAngle",
             "MaximumAspectRatio", "ChordCount", "ChordLengthMin", "ChordLengthMean",
             "ChordLengthMax", "CutEdge1Length", "CutEdge2Length", "RemovedArea", "SuturePairCount"]
@@ -168,6 +171,25 @@ def main():
                              "%.6g" % after[name] if name in after else ""])
     outputs.append(("valve measures", measures_path))
 
+    # Does it close? ValveClosure before and after the repair, at 120 mmHg.
+    closure = {}
+    for label, source in (("before", valve), ("after", repaired)):
+        closed = ValveClosure(Input=source)
+        closed.UpdatePipeline(120.0)
+        table = servermanager.Fetch(closed, idx=1)
+        names, values = table.GetColumnByName("Measure"), table.GetColumnByName("Value")
+        closure[label] = {names.GetValue(r): values.GetValue(r) for r in range(table.GetNumberOfRows())}
+        closure[label + "_proxy"] = closed
+    closure_path = os.path.join(args.out, "closure.csv")
+    with open(closure_path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["measure", "before_repair", "after_repair"])
+        for name in closure["before"]:
+            writer.writerow([name, "%.6g" % closure["before"][name],
+                             "%.6g" % closure["after"].get(name, float("nan"))])
+    outputs.append(("closure measures", closure_path))
+    save("closed valve (repair)", closure["after_proxy"], "closed_repaired_valve.vtu")
+
     camera = ([-75.0, -60.0, 35.0], [0.0, 0.0, -10.0], [0.0, 0.0, 1.0])
     outputs.append(("screenshot", render(
         [(segment_colouring(valve), "Segment", None),
@@ -187,6 +209,11 @@ def main():
     for name in MEASURES:
         print("  %-20s %14s %14s" % (name, "%.4f" % before[name] if name in before else "-",
                                      "%.4f" % after[name] if name in after else "-"))
+    print("Closure at 120 mmHg (ValveClosure)")
+    print("  %-24s %14s %14s" % ("measure", "before repair", "after repair"))
+    for name in CLOSURE_MEASURES:
+        print("  %-24s %14s %14s" % (name, "%.4f" % closure["before"].get(name, float("nan")),
+                                     "%.4f" % closure["after"].get(name, float("nan"))))
     print("Outputs in %s:" % os.path.abspath(args.out))
     for label, path in outputs:
         print("  %-18s %s" % (label, os.path.abspath(path)))

@@ -17,6 +17,7 @@ add_library(MitralKitCore STATIC
   ModelPacking.cxx
   ValveMeasures.cxx
   ClosureMeasures.cxx
+  ClosureSolver.cxx
   FrdResults.cxx)
 add_library(MitralKit::Core ALIAS MitralKitCore)
 target_include_directories(MitralKitCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

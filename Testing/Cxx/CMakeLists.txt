@@ -9,7 +9,8 @@ set(core_tests
   TestSurfaceColumns
   TestResectionPresets
   TestClosureMeasures
-  TestModelPacking)
+  TestModelPacking
+  TestClosureSolver)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)

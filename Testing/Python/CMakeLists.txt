@@ -74,6 +74,9 @@ mitral_python_test(pvpython.Leaflet COMMAND "${PVPYTHON}" "${here}/TestLeafletPv
 mitral_python_test(pvpython.ResectionChain COMMAND "${PVPYTHON}" "${here}/TestResectionChainPvpython.py")
 mitral_python_test(pvpython.AbaqusWriter COMMAND "${PVPYTHON}" "${here}/TestAbaqusWriterPvpython.py")
 mitral_python_test(pvpython.State COMMAND "${PVPYTHON}" "${here}/TestStatePvpython.py")
+# ValveClosure on the three samples and a P2 resection (about 5 s a valve on 2 cores).
+mitral_python_test(pvpython.ValveClosure COMMAND "${PVPYTHON}" "${here}/TestValveClosurePvpython.py"
+  TIMEOUT 300)
 # A full disk and a read-only folder: on tmpfs mounts where this machine allows them, and the
 # ways that need no mount (a file-size limit; a folder that cannot take a file) in any case.
 mitral_python_test(pvpython.NoLostData COMMAND "${PVPYTHON}" "${here}/TestNoLostData.py")

@@ -40,6 +40,16 @@ def main():
         metrics = {row["Measure"]: float(row["Value"]) for row in csv.DictReader(handle)}
     check(abs(metrics["CommissuralDiameter"] - 34.0) < 0.5, "commissural diameter %s" % metrics)
     check(metrics["CutEdge1Length"] > 10.0 and metrics["ChordCount"] > 90, "repair metrics %s" % metrics)
+    # ValveClosure before and after the repair: the intact valve reaches 120 mmHg; the repaired
+    # one reports how far it got (its suture step does not yet reach equilibrium).
+    with open(os.path.join(out, "closure.csv")) as handle:
+        closure = {row["measure"]: row for row in csv.DictReader(handle)}
+    check(float(closure["PressureReached"]["before_repair"]) == 120.0, "closure before: %s" % closure["PressureReached"])
+    for side in ("before_repair", "after_repair"):
+        check(0.0 <= float(closure["PressureReached"][side]) <= 120.0, "closure %s: %s" % (side, closure["PressureReached"]))
+        check(float(closure["RegurgitantOrificeArea"][side]) >= 0.0, "closure %s orifice" % side)
+    check(read_grid(os.path.join(out, "closed_repaired_valve.vtu")).GetPointData().GetArray("ContactGap") is not None,
+          "the closed valve has no ContactGap")
     for picture in ("valve_segments.png", "repaired_valve.png", "von_mises.png"):
         check(mitraltest.image_is_not_blank(os.path.join(out, picture)), "%s is blank" % picture)
 

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ClosureSolver.h
+ * @brief The closed (end-systolic) shape of a valve model under transvalvular pressure, in
+ * seconds, without a finite-element package.
+ *
+ * **Model.** Units mm · N · MPa. Leaflets are nonlinear membranes: every Triangle is a constant
+ * strain element, every Quad two of them (corners 0-1-2 and 0-2-3; its results are the
+ * area-weighted mean of the two). Each element has its own fibre frame: FiberDirection
+ * projected into the reference element plane (1, circumferential) and CrossFiberDirection made
+ * orthogonal to it in that plane (2, radial); the element's first edge stands in where the
+ * model has no fibre direction (a warning says so). With the deformation gradient F (3 × 2,
+ * from the reference fibre frame to space) and the Green–Lagrange strain E = (Fᵀ F − I) / 2,
+ * the membrane energy is h · W per unit reference area, h = DeckOptions::LeafletThickness:
+ * - Fung (the thesis' law with the decks' constants): W = C/2 (e^Q − 1),
+ *   Q = A1 E11² + A2 E22² + 2 A3 E11 E22 + 2 b E12², b = FungShearFraction · min(A1, A2)
+ *   (FungShearConstant, the decks' b1212), so S11 = C e^Q (A1 E11 + A3 E22),
+ *   S22 = C e^Q (A2 E22 + A3 E11), S12 = C e^Q b E12;
+ * - Yeoh (the CalculiX deck's isotropic substitute, YeohFromFung): incompressible membrane,
+ *   I1 = tr C + 1 / det C, W = C10 x + C20 x² + C30 x³, x = I1 − 3,
+ *   S = 2 W'(I1) (I − C⁻¹ / det C).
+ * Reported stress: the largest principal Cauchy stress F S Fᵀ of incompressible tissue
+ * (current thickness h / (λ1 λ2)); strain: the largest principal value of E.
+ *
+ * Compression (TensionField, default): a thin leaflet wrinkles rather than carry compression.
+ * Where the law's stress would have a negative principal value, the stress is the law's at the
+ * relaxed strain E* = E + β w wᵀ, β ≥ 0, w the direction across the wrinkles: β makes the
+ * stress across them zero, and w minimises the energy (for Fung, Q(E*); for Yeoh w is a
+ * principal direction and the width is the natural one of uniaxial tension, λ2 = λ1^(−1/2)),
+ * so the membrane is in pure tension along the wrinkles. Stretched in no direction, it is
+ * slack (E* = 0). The strain the wrinkles take up still costs a little energy,
+ * ½ k (ln(λ / λ*))² across them (each compressed principal direction when slack),
+ * k = WrinkleStiffness × the law's small-strain modulus M: without it a wrinkled region is a
+ * mechanism and its elements may collapse. TensionField off: the law in compression too.
+ *
+ * Bending (a regulariser, so that a leaflet cannot crumple): every interior edge is a hinge
+ * between its two triangles with energy ½ k_e (θ − θ₀)², θ the signed dihedral angle,
+ * k_e = 3 D |e₀|² / (A₁ + A₂) (the discrete-shell form of D/2 ∫ (2H)² dA, reference edge and
+ * areas), D = BendingStiffness · M h³ / 12, M = C (A1 + A2) / 2 (Fung) or 8 C10 (Yeoh).
+ *
+ * Chordae: each chain of Truss elements between junctions (a leaflet node, a held node, a
+ * branch) is one tension-only cable, T = E A (l − L) / L for l > L, else 0, l the distance of
+ * its ends, L the chain's rest length, E A in series along it (MainChordae, or SubChordae for
+ * CHORDAE_SUB). Its inner nodes are no unknowns (a slack chain of trusses is a mechanism):
+ * they are reported on the straight line between its ends, at their share of L.
+ *
+ * Pressure: a follower load p on the ventricular face (the one the right-hand-rule normal of
+ * the connectivity points out of), recomputed on the deformed geometry: every triangle adds
+ * −p n A / 3 to each corner, n A its current area vector, pushing the leaflets toward the
+ * atrium. It rises in LoadSteps equal increments to PeakPressure.
+ *
+ * Contact: every leaflet node against every leaflet triangle, both ways, within a leaflet too
+ * (folds), a penalty keeping mid-surfaces one thickness h apart. With c the triangle's closest
+ * point to the node: over the face the gap is g = σ (x − c) · n, σ the side the node was on
+ * when the pair first came within 2 h (so a node pushed past the mid-surface is pushed back);
+ * over an edge or a corner g = |x − c|, along x − c. The force k_c a_i (h − g) for g < h acts
+ * on the node and, by the barycentric weights of c, against the triangle's corners;
+ * a_i is the node's share of the reference leaflet area, k_c = ContactStiffness · p_peak / h.
+ * A gap below −h/2 (no penalty gets there) means the node came round a fold or the face turned
+ * over: σ flips. Candidate pairs come from a uniform grid of cell 2 h, rebuilt when a node has
+ * moved h / 2 (a Verlet list); a node never meets a triangle with a corner within 2 h of it, or
+ * two mesh edges or fewer away, once the prescribed motions are applied, nodes that they
+ * brought together counting as one (its own neighbourhood, sutured or stitched tissue).
+ * Contact is off while the prescribed motions are applied.
+ *
+ * Supports: ANNULUS and PAPILLARY* nodes are held in place; a node with a prescribed motion
+ * (the model's SutureDisplacement plus PrescribedMotions, and every CUT_EDGE_* node of a
+ * sutured model, as the decks do) is driven to it, ramped over the first 200 iterations of
+ * step 0 at zero pressure, and then held there, ANNULUS and papillary nodes included.
+ *
+ * **Method: dynamic relaxation** (explicit pseudo-dynamics to the static equilibrium). Each
+ * step solves R(x) = f_pressure + f_contact − f_internal = 0 on the free nodes by
+ *   v ← κ v + M⁻¹ R(x) / (1 + c/2),   κ = (1 − c/2) / (1 + c/2),   x ← x + v
+ * (central differences at unit pseudo-time step). M is a per-node 3 × 3 fictitious mass,
+ * 0.3 × a Gershgorin bound of the current tangent stiffness, rebuilt every iteration (stable
+ * while M ≥ K / 4); the membranes' material part is projected onto each element's plane (it
+ * cannot resist motion along the normal), so the soft out-of-plane motion of a slack or
+ * billowing leaflet is not slowed by its stiff in-plane response. Damping: c = 2 · ½ √λ,
+ * λ = vᵀ K v / vᵀ M v the Rayleigh quotient of the last step (K v ≈ −ΔR; Underwood's
+ * adaptive estimate of the lowest mode), and κ = 0 (velocities reset) when the power R · v is
+ * negative (kinetic damping). A node moves at most h / 4 per iteration. From load step 3 each
+ * step starts from the previous equilibrium extrapolated linearly in pressure, unless that
+ * guess is far out of balance.
+ *
+ * Convergence: a step has converged when ‖R‖₂ over the free nodes ≤ Tolerance · ‖p a‖₂, the
+ * Euclidean norm of the nodal pressure loads p a_i on the reference geometry (step 0: at the
+ * first increment's pressure, or the reactions' norm if larger). On the default valve model the
+ * default 1e-2 places every node within 0.022 mm (0.04 h) of the 1e-4 solution. A step that
+ * does not converge in MaximumIterations stops the solve: the last converged state is kept,
+ * Converged is false and a warning names the pressure reached. Non-finite numbers stop it the
+ * same way, so no state holds NaN. Cost: O(nodes + elements + contact pairs) per iteration.
+ */
+#ifndef MitralKit_ClosureSolver_h
+#define MitralKit_ClosureSolver_h
+
+#include "DeckOptions.h"
+#include "FEModel.h"
+#include "Geometry.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mitral
+{
+/// Leaflet constitutive law of the closure solver.
+enum class ClosureLaw
+{
+  Fung, ///< the decks' anisotropic Fung law in the fibre frame (as Abaqus)
+  Yeoh, ///< the isotropic incompressible Yeoh substitute (as CalculiX), for side-by-side runs
+};
+
+struct ClosureOptions
+{
+  /// The one definition of the material constants, shared with the deck writer: AnteriorFung
+  /// and PosteriorFung (leaflets in ANTERIOR, POSTERIOR; leaflets in neither take the anterior
+  /// law, as in the decks), FungShearFraction, LeafletThickness (membrane thickness and contact
+  /// gap), MainChordae and SubChordae (E and Area). Density and damping are not used: the
+  /// solver's masses are fictitious.
+  DeckOptions Materials;
+  /// Peak transvalvular pressure (mmHg) on the ventricular face; defaults to the deck's
+  /// PeakSystolicPressure.
+  double PeakPressure = Materials.PeakSystolicPressure / MegapascalPerMmHg;
+  /// Equal pressure increments from 0 to PeakPressure, each solved to equilibrium.
+  int LoadSteps = 20;
+  ClosureLaw Law = ClosureLaw::Fung;
+  /// Tension field: membranes wrinkle instead of carrying compression (see the file comment).
+  bool TensionField = true;
+  /// Compression stiffness left to a wrinkled or slack membrane, a fraction of its law's
+  /// small-strain stiffness (it keeps a wrinkled region from being a mechanism).
+  double WrinkleStiffness = 0.05;
+  /// Iteration cap of each load step (and of the prescribed-motion step 0).
+  int MaximumIterations = 5000;
+  /// Relative residual: ‖R‖₂ ≤ Tolerance · ‖p a‖₂ over the free nodes (see the file comment).
+  double Tolerance = 1e-2;
+  /// Hinge stiffness as a multiple of the small-strain plate rigidity M h³ / 12 of the
+  /// leaflet's own law (0.0083 N mm for the default anterior leaflet); 0 switches bending off.
+  double BendingStiffness = 1.0;
+  /// Contact penalty as a multiple of PeakPressure / h: with the default 50 a contact pressure
+  /// equal to PeakPressure costs a penetration of at most 2 % of h (each surface pushes on the
+  /// other, so about half that). 0 switches contact off.
+  double ContactStiffness = 50.0;
+  /// Further prescribed motions, each one displacement per node (mm) or empty, summed with the
+  /// model's SutureDisplacement (e.g. an annuloplasty ring's AnnulusDisplacement, an
+  /// edge-to-edge StitchDisplacement). A node whose total is not zero is driven to it at zero
+  /// pressure and then held there.
+  std::vector<std::vector<Point3>> PrescribedMotions;
+};
+
+/// One equilibrium: step 0 after the prescribed motions at zero pressure, then one per load
+/// step (ParaView time steps).
+struct ClosureState
+{
+  double Pressure = 0.0;            ///< mmHg
+  std::vector<Point3> Displacement; ///< per node, mm
+  /// Per element: largest principal Cauchy stress (MPa), 0 on trusses.
+  std::vector<double> MembraneStress;
+  /// Per element: largest principal Green–Lagrange strain, 0 on trusses.
+  std::vector<double> MembraneStrain;
+  std::vector<double> ChordForce;   ///< per element: axial force (N) of trusses, 0 on shells
+  std::vector<Point3> ContactForce; ///< per node: total contact force on the node (N)
+  bool Converged = false;
+  int Iterations = 0;        ///< dynamic-relaxation iterations of this step
+  double ResidualNorm = 0.0; ///< ‖R‖₂ / ‖p a‖₂ at the end of the step
+};
+
+struct ClosureResult
+{
+  /// States[0] at zero pressure after the prescribed motions, then one per converged load step.
+  std::vector<ClosureState> States;
+  bool Converged = false;       ///< every load step converged and PeakPressure was reached
+  double PressureReached = 0.0; ///< mmHg, of the last state
+  int Iterations = 0;           ///< all steps together
+  double ResidualNorm = 0.0;    ///< of the last state
+  double SolveTime = 0.0;       ///< wall-clock seconds
+  bool Aborted = false;         ///< the progress callback asked to stop
+  std::vector<std::string> Warnings;
+  /// Not empty: the input is unusable and nothing was solved (States is empty).
+  std::string Error;
+};
+
+/// Solves the closure of @p model. @p progress (may be empty) receives the fraction done in
+/// [0, 1] every few dozen iterations and returns false to abort; the result then holds the
+/// states converged so far.
+ClosureResult SolveClosure(const FEModel& model,
+                           const ClosureOptions& options,
+                           const std::function<bool(double)>& progress = {});
+}
+
+#endif
