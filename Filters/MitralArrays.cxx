@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MitralArrays.h"
 
+#include "vtkTable.h"
+
+#include "vtkStringArray.h"
+
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -168,5 +172,28 @@ vtkIdType FirstNonFinitePoint(vtkPoints* points)
     }
   }
   return -1;
+}
+}
+
+namespace mitral
+{
+void FillMeasureTable(vtkTable* table, const std::vector<ValveMeasure>& rows)
+{
+  vtkNew<vtkStringArray> names;
+  names->SetName("Measure");
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("Value");
+  vtkNew<vtkStringArray> units;
+  units->SetName("Unit");
+  for (const ValveMeasure& row : rows)
+  {
+    names->InsertNextValue(row.Name);
+    values->InsertNextValue(row.Value);
+    units->InsertNextValue(row.Unit);
+  }
+  table->Initialize();
+  table->AddColumn(names);
+  table->AddColumn(values);
+  table->AddColumn(units);
 }
 }

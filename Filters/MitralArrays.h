@@ -10,6 +10,7 @@
 #define MitralArrays_h
 
 #include "ValveFrame.h"
+#include "ValveMeasures.h"
 
 #include "vtkDataArray.h"
 #include "vtkSmartPointer.h"
@@ -21,6 +22,7 @@ class vtkDataSet;
 class vtkDataSetAttributes;
 class vtkFieldData;
 class vtkPoints;
+class vtkTable;
 
 namespace mitral
 {
@@ -58,6 +60,10 @@ bool GetValveLandmarks(vtkFieldData* fieldData, ValveLandmarks& landmarks);
 /// points are then the annulus nodes at the commissure angles), otherwise derived from its
 /// NSET_ANNULUS, ELSET_ANTERIOR and NSET_FREE_EDGE sets (LandmarksFromMesh).
 ValveLandmarks LandmarksOf(vtkDataSet* mesh);
+
+/// Replaces @p table's contents by @p rows as the columns Measure, Value and Unit (the table
+/// ValveMetrics and ValveClosure show in the spreadsheet view).
+void FillMeasureTable(vtkTable* table, const std::vector<ValveMeasure>& rows);
 }
 
 #endif

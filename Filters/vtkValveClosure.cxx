@@ -3,6 +3,7 @@
 
 #include "ClosureMeasures.h"
 #include "ClosureSolver.h"
+#include "MitralArrays.h"
 #include "MitralDeckModel.h"
 
 #include "vtkCellData.h"
@@ -15,7 +16,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -73,18 +73,17 @@ vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkId
   array->SetNumberOfTuples(tuples);
   return array;
 }
-
-void AddRow(vtkTable* table, const std::string& name, double value, const std::string& unit)
-{
-  vtkStringArray::SafeDownCast(table->GetColumnByName("Measure"))->InsertNextValue(name);
-  vtkDoubleArray::SafeDownCast(table->GetColumnByName("Value"))->InsertNextValue(value);
-  vtkStringArray::SafeDownCast(table->GetColumnByName("Unit"))->InsertNextValue(unit);
-}
 }
 
 vtkValveClosure::vtkValveClosure()
 {
   this->SetNumberOfOutputPorts(2);
+  const mitral::ClosureOptions defaults;
+  this->PeakPressure = defaults.PeakPressure;
+  this->LoadSteps = defaults.LoadSteps;
+  this->LeafletThickness = defaults.Materials.LeafletThickness;
+  this->MaximumIterations = defaults.MaximumIterations;
+  this->Tolerance = defaults.Tolerance;
 }
 
 vtkValveClosure::~vtkValveClosure() = default;
@@ -304,27 +303,17 @@ int vtkValveClosure::RequestData(vtkInformation*,
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
                                 this->PeakPressure * static_cast<double>(step) / this->LoadSteps);
 
-  vtkNew<vtkStringArray> names;
-  names->SetName("Measure");
-  vtkNew<vtkDoubleArray> values;
-  values->SetName("Value");
-  vtkNew<vtkStringArray> units;
-  units->SetName("Unit");
-  table->AddColumn(names);
-  table->AddColumn(values);
-  table->AddColumn(units);
-  for (const mitral::ValveMeasure& row : mitral::MeasureClosure(deformed, contact))
-  {
-    AddRow(table, row.Name, row.Value, row.Unit);
-  }
-  AddRow(table, "MaxMembraneStress", maxStress, "MPa");
-  AddRow(table, "MaxChordForce", maxForce, "N");
-  AddRow(table, "Pressure", state.Pressure, "mmHg");
-  AddRow(table, "Converged", result.Converged ? 1.0 : 0.0, "");
-  AddRow(table, "PressureReached", result.PressureReached, "mmHg");
-  AddRow(table, "Iterations", result.Iterations, "");
-  AddRow(table, "ResidualNorm", state.ResidualNorm, "");
-  AddRow(table, "SolveTime", result.SolveTime, "s");
+  std::vector<mitral::ValveMeasure> rows = mitral::MeasureClosure(deformed, contact);
+  rows.insert(rows.end(),
+    { { "MaxMembraneStress", maxStress, "MPa" },
+      { "MaxChordForce", maxForce, "N" },
+      { "Pressure", state.Pressure, "mmHg" },
+      { "Converged", result.Converged ? 1.0 : 0.0, "" },
+      { "PressureReached", result.PressureReached, "mmHg" },
+      { "Iterations", static_cast<double>(result.Iterations), "" },
+      { "ResidualNorm", state.ResidualNorm, "" },
+      { "SolveTime", result.SolveTime, "s" } });
+  mitral::FillMeasureTable(table, rows);
   return 1;
 }
 

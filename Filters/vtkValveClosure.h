@@ -82,12 +82,13 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double PeakPressure = 120.0;
-  int LoadSteps = 20;
+  // The solver's defaults (mitral::ClosureOptions), set by the constructor.
+  double PeakPressure;
+  int LoadSteps;
   int MaterialLaw = FUNG;
-  double LeafletThickness = 0.51;
-  int MaximumIterations = 5000;
-  double Tolerance = 1e-2;
+  double LeafletThickness;
+  int MaximumIterations;
+  double Tolerance;
   double ContactStiffness = 1.0;
   double CoaptationTolerance = 0.1;
 

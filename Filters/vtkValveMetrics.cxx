@@ -2,6 +2,7 @@
 #include "vtkValveMetrics.h"
 
 #include "ClosureMeasures.h"
+#include "MitralArrays.h"
 #include "MitralDeckModel.h"
 #include "MitralParallel.h"
 #include "ValveMeasures.h"
@@ -10,7 +11,6 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
-#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 vtkStandardNewMacro(vtkValveMetrics);
@@ -54,21 +54,7 @@ int vtkValveMetrics::RequestData(vtkInformation*,
   {
     rows.push_back(row);
   }
-  vtkNew<vtkStringArray> names;
-  names->SetName("Measure");
-  vtkNew<vtkDoubleArray> values;
-  values->SetName("Value");
-  vtkNew<vtkStringArray> units;
-  units->SetName("Unit");
-  for (const mitral::ValveMeasure& row : rows)
-  {
-    names->InsertNextValue(row.Name);
-    values->InsertNextValue(row.Value);
-    units->InsertNextValue(row.Unit);
-  }
-  output->AddColumn(names);
-  output->AddColumn(values);
-  output->AddColumn(units);
+  mitral::FillMeasureTable(output, rows);
   return 1;
 }
 
