@@ -7,6 +7,7 @@
 #include "MitralArrays.h"
 #include "MitralParallel.h"
 #include "ResectionPresets.h"
+#include "ShellTopology.h"
 #include "SurfaceCut.h"
 #include "SuturePairing.h"
 
@@ -91,60 +92,30 @@ struct Frame
   Point3 Axis;
 };
 
+/// The shell topology of @p faces.
+mitral::ShellTopology TopologyOf(const std::vector<mitral::CutFace>& faces)
+{
+  mitral::ShellTopology topology;
+  for (const mitral::CutFace& face : faces)
+  {
+    topology.AddFace(face.Nodes.data(), face.Nodes.size());
+  }
+  topology.Finish();
+  return topology;
+}
+
 /// Length of the boundary edges of @p faces whose both ends are in @p set.
 double SetBoundaryLength(const std::vector<mitral::CutFace>& faces,
                          const std::vector<Point3>& nodes,
                          vtkDataArray* set)
 {
-  std::map<std::pair<int, int>, int> uses;
-  for (const mitral::CutFace& face : faces)
-  {
-    for (std::size_t k = 0; k < face.Nodes.size(); ++k)
-    {
-      int a = face.Nodes[k];
-      int b = face.Nodes[(k + 1) % face.Nodes.size()];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
-    }
-  }
-  double length = 0.0;
-  for (const auto& entry : uses)
-  {
-    if (entry.second == 1 && mitral::InSet(set, entry.first.first) &&
-        mitral::InSet(set, entry.first.second))
-    {
-      length += (nodes[static_cast<std::size_t>(entry.first.first)] -
-                 nodes[static_cast<std::size_t>(entry.first.second)])
-                  .norm();
-    }
-  }
-  return length;
+  return mitral::ShellTopology::Length(
+    TopologyOf(faces).BoundaryEdgesWithin([set](int id) { return mitral::InSet(set, id); }), nodes);
 }
 
 int CountPieces(const std::vector<mitral::CutFace>& faces, std::size_t nodeCount)
 {
-  std::vector<int> parent(nodeCount);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x)
-  {
-    return parent[static_cast<std::size_t>(x)] == x
-             ? x
-             : parent[static_cast<std::size_t>(x)] = find(parent[static_cast<std::size_t>(x)]);
-  };
-  std::set<int> used;
-  for (const mitral::CutFace& face : faces)
-  {
-    for (int id : face.Nodes)
-    {
-      used.insert(id);
-      parent[static_cast<std::size_t>(find(id))] = find(face.Nodes.front());
-    }
-  }
-  std::set<int> roots;
-  for (int id : used)
-  {
-    roots.insert(find(id));
-  }
-  return static_cast<int>(roots.size());
+  return TopologyOf(faces).CountPieces(nodeCount);
 }
 
 double FacesArea(const std::vector<mitral::CutFace>& faces, const std::vector<Point3>& nodes)

@@ -12,6 +12,7 @@ add_library(MitralKitCore STATIC
   AbaqusDeck.cxx CalculixDeck.cxx DeckSections.cxx DeckValidation.cxx
   ChordaeTopology.cxx
   ChordaeEditing.cxx
+  ShellTopology.cxx
   SurfaceCut.cxx
   AnnulusCurve.cxx SurfacePaths.cxx SurfaceColumns.cxx
   SuturePairing.cxx

@@ -2,6 +2,7 @@
 #include "SurfaceCut.h"
 
 #include "MeshQuality.h"
+#include "ShellTopology.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,10 +15,10 @@ namespace
 {
 constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
 
-using Edge = std::pair<int, int>;
+using Edge = ShellTopology::Edge;
 Edge Key(int a, int b)
 {
-  return a < b ? Edge(a, b) : Edge(b, a);
+  return ShellTopology::Key(a, b);
 }
 
 /// The working state of one cut.
@@ -47,23 +48,12 @@ public:
 
   void MarkBoundary(const std::vector<std::vector<int>>& polygons)
   {
-    std::map<Edge, int> uses;
-    for (const auto& polygon : polygons)
-    {
-      for (std::size_t k = 0; k < polygon.size(); ++k)
-      {
-        ++uses[Key(polygon[k], polygon[(k + 1) % polygon.size()])];
-      }
-    }
     this->BoundaryNode.assign(this->Result.Nodes.size(), 0);
-    for (const auto& entry : uses)
+    for (const Edge& edge : ShellTopology(polygons).BoundaryEdges())
     {
-      if (entry.second == 1)
-      {
-        this->BoundaryEdges.insert(entry.first);
-        this->BoundaryNode[static_cast<std::size_t>(entry.first.first)] = 1;
-        this->BoundaryNode[static_cast<std::size_t>(entry.first.second)] = 1;
-      }
+      this->BoundaryEdges.insert(edge);
+      this->BoundaryNode[static_cast<std::size_t>(edge.first)] = 1;
+      this->BoundaryNode[static_cast<std::size_t>(edge.second)] = 1;
     }
   }
 

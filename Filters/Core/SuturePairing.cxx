@@ -4,6 +4,7 @@
 #include "MeshQuality.h"
 
 #include "ChordaeTopology.h"
+#include "ShellTopology.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +17,10 @@ namespace mitral
 namespace
 {
 
-using Edge = std::pair<int, int>;
+using Edge = ShellTopology::Edge;
 Edge Key(int a, int b)
 {
-  return a < b ? Edge(a, b) : Edge(b, a);
+  return ShellTopology::Key(a, b);
 }
 
 std::vector<double> ArcLengths(const std::vector<int>& ids, const std::vector<Point3>& nodes)
@@ -155,73 +156,21 @@ double PolylineLength(const std::vector<int>& ids, const std::vector<Point3>& no
 std::vector<std::vector<int>> FindCutChains(const std::vector<CutFace>& kept,
                                             const std::vector<unsigned>& onPlane)
 {
-  std::map<Edge, int> uses;
+  ShellTopology topology;
   for (const CutFace& face : kept)
   {
-    for (std::size_t k = 0; k < face.Nodes.size(); ++k)
+    topology.AddFace(face.Nodes.data(), face.Nodes.size());
+  }
+  topology.Finish();
+  std::vector<Edge> cutEdges;
+  for (const Edge& e : topology.BoundaryEdges())
+  {
+    if (onPlane[static_cast<std::size_t>(e.first)] & onPlane[static_cast<std::size_t>(e.second)])
     {
-      ++uses[Key(face.Nodes[k], face.Nodes[(k + 1) % face.Nodes.size()])];
+      cutEdges.push_back(e); // a boundary edge along a cutting plane
     }
   }
-  std::map<int, std::vector<int>> neighbours;
-  for (const auto& entry : uses)
-  {
-    const int a = entry.first.first;
-    const int b = entry.first.second;
-    if (entry.second == 1 &&
-        (onPlane[static_cast<std::size_t>(a)] & onPlane[static_cast<std::size_t>(b)]))
-    {
-      neighbours[a].push_back(b);
-      neighbours[b].push_back(a);
-    }
-  }
-  // Walk edges, not nodes: every cut edge lands in exactly one chain, and a node where the
-  // boundary branches may end one chain and start another (a node-by-node walk lost the edges
-  // into such a node and returned it as a chain of its own).
-  std::set<Edge> used;
-  auto unusedEdge = [&](int node)
-  {
-    for (int candidate : neighbours[node])
-    {
-      if (!used.count(Key(node, candidate)))
-      {
-        return candidate;
-      }
-    }
-    return -1;
-  };
-  std::vector<std::vector<int>> chains;
-  auto walk = [&](int start)
-  {
-    std::vector<int> chain{ start };
-    int current = start;
-    for (int next = unusedEdge(current); next >= 0; next = unusedEdge(current))
-    {
-      used.insert(Key(current, next));
-      chain.push_back(next);
-      if (next == start)
-      {
-        break; // closed
-      }
-      current = next;
-    }
-    return chain;
-  };
-  for (const auto& entry : neighbours)
-  {
-    if (entry.second.size() == 1 && unusedEdge(entry.first) >= 0)
-    {
-      chains.push_back(walk(entry.first));
-    }
-  }
-  for (const auto& entry : neighbours)
-  {
-    while (unusedEdge(entry.first) >= 0)
-    {
-      chains.push_back(walk(entry.first));
-    }
-  }
-  return chains;
+  return ShellTopology::Chains(cutEdges);
 }
 
 bool MakeSutureSides(const std::vector<std::vector<int>>& chains,

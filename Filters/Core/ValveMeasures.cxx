@@ -4,6 +4,7 @@
 #include "ChordaeTopology.h"
 #include "LeafletMesh.h"
 #include "MeshQuality.h"
+#include "ShellTopology.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,7 @@ namespace mitral
 {
 namespace
 {
-using Edge = std::pair<int, int>;
+using Edge = ShellTopology::Edge;
 
 std::vector<char> Membership(const std::vector<int>* ids, std::size_t count)
 {
@@ -32,31 +33,10 @@ std::vector<char> Membership(const std::vector<int>* ids, std::size_t count)
 /// Leaflet boundary edges (used by one shell element), each once.
 std::vector<Edge> BoundaryEdges(const FEModel& model)
 {
-  std::map<Edge, int> uses;
-  for (int e = 0; e < model.GetNumberOfElements(); ++e)
-  {
-    if (!IsLeafletKind(model.Kinds[static_cast<std::size_t>(e)]))
-    {
-      continue;
-    }
-    const int begin = model.Offsets[static_cast<std::size_t>(e)];
-    const int n = model.Offsets[static_cast<std::size_t>(e) + 1] - begin;
-    for (int k = 0; k < n; ++k)
-    {
-      int a = model.Connectivity[static_cast<std::size_t>(begin + k)];
-      int b = model.Connectivity[static_cast<std::size_t>(begin + (k + 1) % n)];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
-    }
-  }
-  std::vector<Edge> boundary;
-  for (const auto& entry : uses)
-  {
-    if (entry.second == 1)
-    {
-      boundary.push_back(entry.first);
-    }
-  }
-  return boundary;
+  return ShellTopology(model.Offsets,
+                       model.Connectivity,
+                       [&model](int e) { return IsLeafletKind(model.Kinds[static_cast<std::size_t>(e)]); })
+    .BoundaryEdges();
 }
 
 double SetBoundaryLength(const FEModel& model,
@@ -65,17 +45,15 @@ double SetBoundaryLength(const FEModel& model,
 {
   const std::vector<char> member =
     Membership(FEModel::FindSet(model.NodeSets, set), model.Nodes.size());
-  double length = 0.0;
+  std::vector<Edge> inSet;
   for (const Edge& e : boundary)
   {
     if (member[static_cast<std::size_t>(e.first)] && member[static_cast<std::size_t>(e.second)])
     {
-      length += (model.Nodes[static_cast<std::size_t>(e.first)] -
-                 model.Nodes[static_cast<std::size_t>(e.second)])
-                  .norm();
+      inSet.push_back(e);
     }
   }
-  return length;
+  return ShellTopology::Length(inSet, model.Nodes);
 }
 
 /// Chains of the truss elements of one set: their lengths.

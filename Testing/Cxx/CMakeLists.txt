@@ -14,7 +14,8 @@ set(core_tests
   TestClosureSolver
   TestEdgeToEdgeStitch
   TestSystolicChordLength
-  TestAnnuloplastyRing)
+  TestAnnuloplastyRing
+  TestShellTopology)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)
