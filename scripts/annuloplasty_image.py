@@ -3,7 +3,7 @@ ChordaeGenerator -> Annuloplasty (automatic size, complete saddle ring), coloure
 magnitude of AnnulusDisplacement, with the ring tube, seen from the atrium.
 
     xvfb-run -a -s "-screen 0 1280x1024x24" pvbatch scripts/annuloplasty_image.py \\
-        --plugin build/lib/paraview-5.11/plugins/MitralKit/MitralKit.so --out docs/images/annuloplasty.png
+        --plugin build/lib/paraview-*/plugins/MitralKit/MitralKit.so --out docs/images/annuloplasty.png
 """
 import argparse
 import os

@@ -3,7 +3,7 @@ ePTFE neochordae added (Chordae Edit), closed by Valve Closure at 120 mmHg, seen
 posterior side; P2 in orange, native chordae grey, neochordae red.
 
     xvfb-run -a -s "-screen 0 1280x1024x24" pvbatch scripts/chordae_edit_image.py \
-        build/lib/paraview-5.11/plugins/MitralKit/MitralKit.so docs/images/chordae_edit.png
+        build/lib/paraview-*/plugins/MitralKit/MitralKit.so docs/images/chordae_edit.png
 """
 import os
 import sys

@@ -4,7 +4,7 @@ ValveClosure reaches; anterior leaflet blue, posterior red, chordae as lines, th
 as red dots.
 
     xvfb-run -a -s "-screen 0 1920x1080x24" pvbatch scripts/edge_to_edge_image.py \
-        build/lib/paraview-5.11/plugins/MitralKit/MitralKit.so docs/images/edge_to_edge.png
+        build/lib/paraview-*/plugins/MitralKit/MitralKit.so docs/images/edge_to_edge.png
 """
 import sys
 from paraview.simple import (CSVReader, ColorBy, CreateView, GetColorTransferFunction,

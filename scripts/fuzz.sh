@@ -34,17 +34,28 @@ work="$(cd "$work" && pwd)"
 # source or than any core header.
 flags=(-std=c++17 -g -O1 -Wall -Wextra -fno-omit-frame-pointer "-fsanitize=address,undefined"
   -fno-sanitize-recover=all -I"$root/Filters/Core" -I/usr/include/eigen3)
-newest_header=""
-for header in "$root"/Filters/Core/*.h; do
-  if [ -z "$newest_header" ] || [ "$header" -nt "$newest_header" ]; then
-    newest_header="$header"
-  fi
-done
+# The newest of the given files.
+newest() {
+  local newest_file="" file
+  for file in "$@"; do
+    if [ -z "$newest_file" ] || [ "$file" -nt "$newest_file" ]; then
+      newest_file="$file"
+    fi
+  done
+  echo "$newest_file"
+}
+core_header="$(newest "$root"/Filters/Core/*.h)"
+# The target also includes its own headers (Testing/Fuzz/*.h); the core objects do not.
+target_header="$(newest "$core_header" "$root"/Testing/Fuzz/*.h)"
 sources=("$root"/Filters/Core/*.cxx "$root/Testing/Fuzz/FuzzValveCore.cxx")
 stale=()
 for source in "${sources[@]}"; do
   object="$work/obj/$(basename "${source%.cxx}").o"
-  if [ ! -f "$object" ] || [ "$source" -nt "$object" ] || [ "$newest_header" -nt "$object" ]; then
+  header="$core_header"
+  if [ "$(basename "$source")" = FuzzValveCore.cxx ]; then
+    header="$target_header"
+  fi
+  if [ ! -f "$object" ] || [ "$source" -nt "$object" ] || [ "$header" -nt "$object" ]; then
     stale+=("$source")
   fi
 done

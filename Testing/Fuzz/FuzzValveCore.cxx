@@ -3,8 +3,9 @@
 // NaN, infinities, huge, tiny and coincident coordinates all occur), which is driven through
 // the whole chain the filters run: cloud -> spline surface -> leaflet mesh and measures ->
 // chordae on the intact free edge -> a box or wedge resection with suture pairing -> chordae
-// on the repaired free edge -> FEModel -> Abaqus and CalculiX decks -> valve measures. The
-// same bytes are also parsed as a CalculiX .frd result file.
+// on the repaired free edge -> FEModel -> Abaqus and CalculiX decks -> valve measures, then,
+// as the input's last byte chooses, the closure solve and the Slicer import (FuzzRepairs.h).
+// The same bytes are also parsed as a CalculiX .frd result file.
 //
 // Every step must either report its error or produce usable output; besides the sanitizers,
 // the target aborts when a step breaks its documented contract (an error without a message,
@@ -22,6 +23,7 @@
 #include "DeckOptions.h"
 #include "FEModel.h"
 #include "FrdResults.h"
+#include "FuzzRepairs.h"
 #include "LeafletBuilder.h"
 #include "LeafletMesh.h"
 #include "LeafletSurface.h"
@@ -809,7 +811,7 @@ void MutateAndWriteDecks(ByteReader& in, const Header& h, mitral::FEModel model)
   WriteDecks(model, options);
 }
 
-void RunChain(ByteReader& in)
+void RunChain(ByteReader& in, unsigned laterSteps)
 {
   const Header h = ReadHeader(in);
   int columns = 0;
@@ -847,13 +849,21 @@ void RunChain(ByteReader& in)
     Require(!measure.Name.empty(), "MeasureValve returned an unnamed measure");
   }
   MutateAndWriteDecks(in, h, model);
+  if (laterSteps & fuzzrepairs::Closure)
+  {
+    fuzzrepairs::FuzzClosure(model, laterSteps, [&in]() { return in.F64(); }, Require);
+  }
+  if (laterSteps & fuzzrepairs::SurfaceImport)
+  {
+    fuzzrepairs::FuzzSurfaceImport(model, 8 + 8 * static_cast<int>(laterSteps >> 6), 6, Require);
+  }
 }
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   ByteReader in(data, size);
-  RunChain(in);
+  RunChain(in, size > 0 ? data[size - 1] : 0u); // the last byte chooses the later steps
 
   // The same bytes as a CalculiX result file.
   std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));

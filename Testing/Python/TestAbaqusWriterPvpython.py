@@ -70,7 +70,7 @@ def main():
 
         # A resected valve: cut-edge sets and a suture step before the cardiac cycle.
         leaflet = PointCloudToLeaflet(Input=CSVReader(FileName=[mitraltest.sample("p2_prolapse")]))
-        repaired = ChordaeGenerator(Input=ResectionClip(Input=leaflet, BoxCenter=[-12, 0, -3], BoxSize=[14, 8, 32]))
+        repaired = ChordaeGenerator(Input=ResectionClip(Input=leaflet, Segment="P2"))
         deck = os.path.join(folder, "repaired.inp")
         SaveData(deck, proxy=repaired)
         _, _, point_sets, _ = meshio_counts(deck)

@@ -16,7 +16,7 @@ def write(path):
     from paraview.simple import CSVReader, SaveData
     leaflet = PointCloudToLeaflet(Input=CSVReader(FileName=[mitraltest.sample("p2_prolapse")]))
     chordae = ChordaeGenerator(Input=leaflet)
-    clip = ResectionClip(Input=chordae, BoxCenter=[-12, 0, -3], BoxSize=[14, 8, 32])
+    clip = ResectionClip(Input=chordae, Segment="P2")
     repaired = ChordaeGenerator(Input=clip)
     SaveData(path, proxy=repaired, Dialect="Abaqus")
     SaveData(path.replace(".inp", "_ccx.inp"), proxy=repaired, Dialect="CalculiX")
