@@ -8,12 +8,15 @@
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkFieldData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace mitral
@@ -25,6 +28,94 @@ vtkSmartPointer<vtkUnsignedCharArray> NewSetArray(const std::string& name, vtkId
   array->SetNumberOfTuples(count);
   array->Fill(0);
   return array;
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> NewSetArray(const std::string& name,
+                                                  const std::vector<char>& members)
+{
+  auto array = NewSetArray(name, static_cast<vtkIdType>(members.size()));
+  for (std::size_t k = 0; k < members.size(); ++k)
+  {
+    array->SetValue(static_cast<vtkIdType>(k), members[k] ? 1 : 0);
+  }
+  return array;
+}
+
+vtkSmartPointer<vtkDoubleArray> NewVectorArray(const std::string& name,
+                                               const std::vector<Point3>& vectors)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name.c_str());
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(vectors.size()));
+  for (std::size_t k = 0; k < vectors.size(); ++k)
+  {
+    array->SetTypedTuple(static_cast<vtkIdType>(k), vectors[k].data());
+  }
+  return array;
+}
+
+namespace
+{
+vtkDataArray* FindColumn(vtkTable* table, char wanted)
+{
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    const char* name = table->GetColumnName(c);
+    if (name && std::string(name).size() == 1 &&
+        std::tolower(static_cast<unsigned char>(name[0])) == wanted)
+    {
+      return vtkDataArray::SafeDownCast(table->GetColumn(c));
+    }
+  }
+  return nullptr;
+}
+}
+
+bool ReadCloudPoints(vtkDataObject* input, std::vector<Point3>& points, std::string& error)
+{
+  if (auto* pointSet = vtkPointSet::SafeDownCast(input))
+  {
+    points = NodesOf(pointSet);
+    return true;
+  }
+  auto* table = vtkTable::SafeDownCast(input);
+  if (!table)
+  {
+    error = std::string("the input is a ") + (input ? input->GetClassName() : "null object") +
+            "; a point set or a table with x, y, z columns is needed";
+    return false;
+  }
+  if (table->GetNumberOfRows() == 0)
+  {
+    return true; // an empty cloud (e.g. this rank's piece); the caller decides
+  }
+  vtkDataArray* columns[3] = { FindColumn(table, 'x'),
+                               FindColumn(table, 'y'),
+                               FindColumn(table, 'z') };
+  if (!columns[0] || !columns[1] || !columns[2])
+  {
+    error = "the input table needs numeric columns named x, y and z; it has";
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+    {
+      const char* name = table->GetColumnName(c);
+      error += std::string(c ? ", '" : " '") + (name ? name : "") + "'";
+    }
+    if (table->GetNumberOfColumns() == 0)
+    {
+      error += " no columns";
+    }
+    return false;
+  }
+  points.resize(static_cast<std::size_t>(table->GetNumberOfRows()));
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      points[k][a] = columns[a]->GetComponent(static_cast<vtkIdType>(k), 0);
+    }
+  }
+  return true;
 }
 
 void SetFieldValue(vtkFieldData* fieldData, const char* name, double value)
@@ -159,6 +250,62 @@ ValveLandmarks LandmarksOf(vtkDataSet* mesh)
     }
   }
   return LandmarksFromMesh(annulus, anterior, freeEdge);
+}
+
+std::vector<char> SetMembers(vtkDataArray* set, std::size_t count)
+{
+  std::vector<char> members;
+  if (set)
+  {
+    members.resize(count);
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      members[k] = InSet(set, static_cast<vtkIdType>(k)) ? 1 : 0;
+    }
+  }
+  return members;
+}
+
+std::vector<Point3> NodesOf(vtkPointSet* data)
+{
+  std::vector<Point3> nodes(static_cast<std::size_t>(data->GetNumberOfPoints()));
+  for (std::size_t p = 0; p < nodes.size(); ++p)
+  {
+    data->GetPoint(static_cast<vtkIdType>(p), nodes[p].data());
+  }
+  return nodes;
+}
+
+void InterpolateCutPointData(vtkPointData* in, const SurfaceCut& cut, vtkPointData* out)
+{
+  const vtkIdType inputCount = cut.InputNodeCount;
+  out->CopyAllocate(in, static_cast<vtkIdType>(cut.Nodes.size()));
+  for (vtkIdType p = 0; p < inputCount; ++p)
+  {
+    out->CopyData(in, p, p);
+  }
+  for (std::size_t k = 0; k < cut.NewNodes.size(); ++k)
+  {
+    const EdgePoint& e = cut.NewNodes[k];
+    const vtkIdType id = inputCount + static_cast<vtkIdType>(k);
+    for (int a = 0; a < out->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = out->GetArray(a);
+      if (!array)
+      {
+        continue;
+      }
+      const bool isSet =
+        std::string(array->GetName() ? array->GetName() : "").rfind("NSET_", 0) == 0;
+      array->InsertTuple(id, array->GetTuple(e.A)); // grows the array to this node
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+      {
+        const double va = array->GetComponent(e.A, c);
+        const double vb = array->GetComponent(e.B, c);
+        array->SetComponent(id, c, isSet ? std::min(va, vb) : (1.0 - e.T) * va + e.T * vb);
+      }
+    }
+  }
 }
 
 vtkIdType FirstNonFinitePoint(vtkPoints* points)

@@ -9,20 +9,25 @@
 #ifndef MitralArrays_h
 #define MitralArrays_h
 
+#include "SurfaceCut.h"
 #include "ValveFrame.h"
 #include "ValveMeasures.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <string>
+#include <vector>
 
 class vtkDataObject;
 class vtkDataSet;
 class vtkDataSetAttributes;
 class vtkFieldData;
+class vtkPointData;
 class vtkPoints;
+class vtkPointSet;
 class vtkTable;
 
 namespace mitral
@@ -30,11 +35,36 @@ namespace mitral
 /// A zero-filled set membership array named @p name with @p count tuples.
 vtkSmartPointer<vtkUnsignedCharArray> NewSetArray(const std::string& name, vtkIdType count);
 
+/// A set membership array named @p name, one tuple per entry of @p members (non-zero = member).
+vtkSmartPointer<vtkUnsignedCharArray> NewSetArray(const std::string& name,
+                                                  const std::vector<char>& members);
+
+/// A three-component double array named @p name, one tuple per vector of @p vectors.
+vtkSmartPointer<vtkDoubleArray> NewVectorArray(const std::string& name,
+                                               const std::vector<Point3>& vectors);
+
+/// The points of an ordered cloud (conventions.md): a point set's points, or the x, y, z
+/// columns of a table (names of one letter, either case). False with @p error naming what the
+/// input is or which columns it has; an empty table gives no points and true.
+bool ReadCloudPoints(vtkDataObject* input, std::vector<Point3>& points, std::string& error);
+
 /// True when tuple @p id of set array @p set (may be null) is a member.
 inline bool InSet(vtkDataArray* set, vtkIdType id)
 {
   return set && set->GetComponent(id, 0) != 0.0;
 }
+
+/// Per tuple of set array @p set (may be null): 1 for a member, 0 otherwise; empty when @p set
+/// is null. @p count is the number of tuples read.
+std::vector<char> SetMembers(vtkDataArray* set, std::size_t count);
+
+/// The points of @p data as plain points (double precision).
+std::vector<Point3> NodesOf(vtkPointSet* data);
+
+/// Fills @p out with point data over the nodes of @p cut: the input nodes' tuples copied from
+/// @p in, each node the cut made interpolated along its edge (a node set, NSET_*, holds a new
+/// node only when it holds both ends). Arrays switched off in @p out (CopyFieldOff) are left out.
+void InterpolateCutPointData(vtkPointData* in, const SurfaceCut& cut, vtkPointData* out);
 
 /// Id of the first point of @p points with a NaN or infinite coordinate, or -1.
 vtkIdType FirstNonFinitePoint(vtkPoints* points);
