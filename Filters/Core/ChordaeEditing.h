@@ -21,6 +21,11 @@
  * its rest length, and the chain's length is L;
  * when L < d the chain is straight and each element's rest length, L / elements, is shorter
  * than its current length (a neochord that pulls the node down).
+ *
+ * **The whole edit** (EditChordae, what ChordaeEdit runs): pick free-edge nodes (a Carpentier
+ * segment, a valve-frame arc or given nodes), order them along their arc, cut their chordae,
+ * drop the interior chord nodes no element uses any more (papillary tips always stay), and hang
+ * neochordae from a papillary tip to nodes spread evenly over the selection.
  */
 #ifndef MitralKit_ChordaeEditing_h
 #define MitralKit_ChordaeEditing_h
@@ -29,6 +34,7 @@
 #include "ValveFrame.h"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -98,6 +104,84 @@ struct NeochordMaterial
 
 /// The sizes offered: CV-4 and CV-5 (see the file comment of ChordaeEditing.cxx for sources).
 const std::array<NeochordMaterial, 2>& NeochordMaterials();
+
+/// Line elements of each neochord EditChordae lays.
+constexpr int NeochordElements = 6;
+
+/// How EditChordae picks the free-edge nodes (values as in the ChordaeEdit proxy).
+enum class ChordSelection : int
+{
+  Segment = 0,    ///< the nodes of a Carpentier segment
+  AngleRange = 1, ///< the nodes on a valve-frame arc
+  Points = 2,     ///< the nodes flagged in ChordaeValve::Selected
+};
+
+/// Which papillary tip a neochord hangs from (values as in the ChordaeEdit proxy).
+enum class NeochordTip : int
+{
+  Nearer = 0, ///< each neochord its nearer tip
+  Tip1 = 1,
+  Tip2 = 2,
+};
+
+struct ChordaeEditOptions
+{
+  bool CutChordae = true;
+  bool AddNeochordae = false;
+  ChordSelection Selection = ChordSelection::Segment;
+  std::string SegmentName = "P2";                ///< Segment mode: "A1" .. "P3"
+  std::array<double, 2> Arc{ { 240.0, 300.0 } }; ///< AngleRange mode, degrees, counter-clockwise
+  NeochordTip Tip = NeochordTip::Nearer;
+  int NeochordCount = 2;
+  double NeochordLength = 0.0; ///< mm; 0: each neochord its automatic length
+  int NeochordMaterial = 0;    ///< index into NeochordMaterials()
+};
+
+/// A valve with chordae, as EditChordae reads it: nodes, elements and the sets it uses.
+struct ChordaeValve
+{
+  std::vector<Point3> Nodes;
+  std::vector<std::vector<int>> Elements; ///< node ids of every element (shells and lines)
+  std::vector<char> Line;                 ///< per element: a line element (truss)
+  std::vector<char> Chord;                ///< per element: in CHORDAE_MAIN or CHORDAE_SUB
+  std::vector<char> FreeEdge;             ///< per node: in FREE_EDGE; empty when the set is absent
+  /// Per Carpentier segment (Segment order), per element: in its set; empty when absent.
+  std::array<std::vector<char>, SegmentCount> SegmentSets;
+  std::vector<char> Selected;            ///< per node, Points mode: chosen by the user
+  int SelectedCount = 0;                 ///< points the user's selection held (for messages)
+  std::array<int, 2> Tips{ { -1, -1 } }; ///< the PAPILLARY_1 / _2 node, −1 when absent
+  std::vector<char> Neochord;            ///< per element: in NEOCHORDAE; empty when absent
+  std::vector<double> RestLength;        ///< per element, mm; empty when absent
+  ValveLandmarks Landmarks;
+  /// The nodes' estimated systolic positions (SystolicChordLength.h), asked for only when an
+  /// automatic neochord length is needed; may be empty or return fewer positions than nodes.
+  std::function<std::vector<Point3>()> SystolicPositions;
+};
+
+/// The edited valve: kept input nodes and elements (renumbered, in input order), then the
+/// neochordae's interior nodes and line elements.
+struct ChordaeEditResult
+{
+  std::vector<int> NewNodeId;                 ///< per input node: its output id, −1 when removed
+  std::vector<char> KeepElement;              ///< per input element
+  std::vector<Point3> AddedNodes;             ///< after the kept nodes, in order
+  std::vector<std::array<int, 2>> AddedLines; ///< output node ids, after the kept elements
+  std::vector<char> Neochord;                 ///< per output element: in NEOCHORDAE
+  std::vector<double> RestLength;             ///< per output element, mm (0 on shells)
+  int CutChordCount = 0;                      ///< selected nodes whose chordae were cut
+  int NeochordCount = 0;
+  double NeochordLength = 0.0; ///< mm, mean of those added (0 when none)
+  std::vector<std::string> Warnings;
+};
+
+/// Cuts and adds chordae on @p valve as @p options say. False with @p error, a whole sentence
+/// naming the value, when an option is out of range, the valve lacks what the edit needs or the
+/// selection holds no free-edge node; @p progress receives fractions up to 0.7.
+bool EditChordae(const ChordaeValve& valve,
+                 const ChordaeEditOptions& options,
+                 ChordaeEditResult& result,
+                 std::string* error,
+                 const std::function<void(double)>& progress = {});
 }
 
 #endif
