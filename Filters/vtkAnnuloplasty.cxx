@@ -28,22 +28,15 @@ namespace
 {
 using mitral::Point3;
 
-/// A node moved farther than this (mm) is worth a warning: the ring is far from this annulus.
-constexpr double LargeAnnulusMotion = 15.0;
-
-/// The ring's centre line as a tube, in input coordinates.
-void MakeRingTube(const std::vector<Point3>& line,
-                  bool closed,
-                  const mitral::ValveFrame& frame,
-                  double radius,
-                  vtkPolyData* tube)
+/// A tube around the centre line @p line (input coordinates).
+void MakeRingTube(const std::vector<Point3>& line, bool closed, double radius, vtkPolyData* tube)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkPolyLine> polyLine;
   for (const Point3& p : line)
   {
-    polyLine->GetPointIds()->InsertNextId(points->InsertNextPoint(frame.ToInput(p).data()));
+    polyLine->GetPointIds()->InsertNextId(points->InsertNextPoint(p.data()));
   }
   if (closed)
   {
@@ -140,65 +133,37 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
                   << x[0] << ", " << x[1] << ", " << x[2] << ").");
     return 1;
   }
+  mitral::RingValve valve;
   vtkDataArray* annulusSet = input->GetPointData()->GetArray("NSET_ANNULUS");
   vtkDataArray* freeEdgeSet = input->GetPointData()->GetArray("NSET_FREE_EDGE");
-  std::vector<vtkIdType> annulusIds;
-  std::vector<Point3> annulus, freeEdge;
+  valve.HasAnnulusSet = annulusSet != nullptr;
   for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
   {
     Point3 x;
     input->GetPoint(p, x.data());
     if (mitral::InSet(annulusSet, p))
     {
-      annulusIds.push_back(p);
-      annulus.push_back(x);
+      valve.AnnulusNodes.push_back(static_cast<int>(p));
+      valve.Annulus.push_back(x);
     }
     if (mitral::InSet(freeEdgeSet, p))
     {
-      freeEdge.push_back(x);
+      valve.FreeEdge.push_back(x);
     }
   }
-  if (annulus.size() < 3)
-  {
-    vtkErrorMacro(<< "Cannot place a ring: the input has "
-                  << (annulusSet ? std::to_string(annulus.size()) + " NSET_ANNULUS nodes"
-                                 : std::string("no NSET_ANNULUS set"))
-                  << "; the annulus needs at least 3 nodes (apply Point Cloud To Leaflet first).");
-    return 1;
-  }
-  const mitral::ValveLandmarks landmarks = mitral::LandmarksOf(input);
+  valve.Landmarks = mitral::LandmarksOf(input);
   this->UpdateProgress(0.2);
-
-  // The size: the label asked for, or Carpentier's choice.
-  std::string error;
-  mitral::RingSizing sizing;
-  double size = this->RingSize;
-  if (this->AutoSize)
-  {
-    if (!mitral::ChooseRingSize(
-          landmarks.Frame, landmarks.CommissureAngles, annulus, freeEdge, sizing, &error))
-    {
-      vtkErrorMacro(<< "Cannot size the ring: " << error
-                    << "; turn AutoSize off and set RingSize.");
-      return 1;
-    }
-    size = sizing.Size;
-  }
-  else if (!mitral::IsRingSize(size, &error))
-  {
-    vtkErrorMacro(<< "Cannot place a ring: " << error << ".");
-    return 1;
-  }
-
-  const auto type =
+  mitral::RingOptions options;
+  options.Type =
     this->RingType == POSTERIOR_BAND ? mitral::RingType::PosteriorBand : mitral::RingType::Complete;
-  const mitral::AnnuloplastyRing ring = mitral::MakeAnnuloplastyRing(
-    size, this->RingShape == FLAT ? mitral::RingShape::Flat : mitral::RingShape::Saddle);
-  mitral::AnnulusOnRing mapped;
-  if (!mitral::MapAnnulusOntoRing(
-        landmarks.Frame, landmarks.CommissureAngles, annulus, ring, type, mapped, &error))
+  options.Shape = this->RingShape == FLAT ? mitral::RingShape::Flat : mitral::RingShape::Saddle;
+  options.AutoSize = this->AutoSize;
+  options.Size = this->RingSize;
+  mitral::RingPlacement ring;
+  std::string error;
+  if (!mitral::PlaceRing(valve, options, ring, &error))
   {
-    vtkErrorMacro(<< "Cannot place a ring: " << error << ".");
+    vtkErrorMacro(<< error);
     return 1;
   }
   this->UpdateProgress(0.5);
@@ -210,26 +175,17 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(input->GetNumberOfPoints());
   displacement->Fill(0.0);
-  double largest = 0.0;
-  vtkIdType largestNode = -1;
-  for (std::size_t k = 0; k < annulusIds.size(); ++k)
+  for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
   {
-    if (mapped.Covered[k])
+    if (ring.Mapped.Covered[k])
     {
-      displacement->SetTypedTuple(annulusIds[k], mapped.Displacement[k].data());
-      if (mapped.Displacement[k].norm() > largest)
-      {
-        largest = mapped.Displacement[k].norm();
-        largestNode = annulusIds[k];
-      }
+      displacement->SetTypedTuple(valve.AnnulusNodes[k], ring.Mapped.Displacement[k].data());
     }
   }
   output->GetPointData()->AddArray(displacement);
-  if (largest > LargeAnnulusMotion)
+  for (const std::string& warning : ring.Warnings)
   {
-    vtkWarningMacro(<< "The " << size << " mm ring moves annulus node " << largestNode << " by "
-                    << largest << " mm (more than " << LargeAnnulusMotion
-                    << " mm): check the ring size and the valve frame.");
+    vtkWarningMacro(<< warning);
   }
 
   // The annulus after the ring, measured as ValveMetrics measures it (same frame).
@@ -237,28 +193,22 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
   std::vector<mitral::ValveMeasure> after;
   if (mitral::MakeDeckModel(output, model, &error))
   {
-    for (std::size_t k = 0; k < annulusIds.size(); ++k)
-    {
-      model.Nodes[static_cast<std::size_t>(annulusIds[k])] += mapped.Displacement[k];
-    }
-    model.Landmarks = landmarks;
-    model.HasLandmarks = true;
-    after = mitral::MeasureValve(model);
+    after = mitral::MeasureAfterRing(model, valve, ring);
   }
   else
   {
     vtkWarningMacro(<< "The annulus after the ring is not measured: " << error << ".");
   }
   vtkFieldData* fieldData = output->GetFieldData();
-  mitral::SetFieldValue(fieldData, "RingSize", size);
-  mitral::SetFieldValue(fieldData, "RingAnteroposteriorDiameter", ring.Anteroposterior);
-  mitral::SetFieldValue(fieldData, "MaximumAnnulusDisplacement", largest);
+  mitral::SetFieldValue(fieldData, "RingSize", ring.Size);
+  mitral::SetFieldValue(fieldData, "RingAnteroposteriorDiameter", ring.Ring.Anteroposterior);
+  mitral::SetFieldValue(fieldData, "MaximumAnnulusDisplacement", ring.MaximumDisplacement);
   if (this->AutoSize)
   {
-    mitral::SetFieldValue(fieldData, "IntertrigonalDistance", sizing.IntertrigonalDistance);
-    mitral::SetFieldValue(fieldData, "AnteriorLeafletHeight", sizing.AnteriorLeafletHeight);
-    mitral::SetFieldValue(fieldData, "RingSizeByTrigones", sizing.SizeByTrigones);
-    mitral::SetFieldValue(fieldData, "RingSizeByLeaflet", sizing.SizeByLeaflet);
+    mitral::SetFieldValue(fieldData, "IntertrigonalDistance", ring.Sizing.IntertrigonalDistance);
+    mitral::SetFieldValue(fieldData, "AnteriorLeafletHeight", ring.Sizing.AnteriorLeafletHeight);
+    mitral::SetFieldValue(fieldData, "RingSizeByTrigones", ring.Sizing.SizeByTrigones);
+    mitral::SetFieldValue(fieldData, "RingSizeByLeaflet", ring.Sizing.SizeByLeaflet);
   }
   const char* const measured[3][2] = {
     { "AnnulusPerimeter", "AnnulusPerimeterAfterRing" },
@@ -272,13 +222,9 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
   this->UpdateProgress(0.8);
 
   // Output 1: the ring, for display.
-  MakeRingTube(ring.CentreLine(type),
-               type == mitral::RingType::Complete,
-               landmarks.Frame,
-               this->TubeRadius,
-               tube);
+  MakeRingTube(ring.CentreLine, ring.Closed, this->TubeRadius, tube);
   tube->GetFieldData()->ShallowCopy(fieldData);
-  this->ChosenRingSize = size;
+  this->ChosenRingSize = ring.Size;
   this->UpdateProgress(1.0);
   return 1;
 }

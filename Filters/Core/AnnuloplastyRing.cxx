@@ -358,3 +358,98 @@ bool ChooseRingSize(const ValveFrame& frame,
   return true;
 }
 }
+
+namespace mitral
+{
+bool PlaceRing(const RingValve& valve,
+               const RingOptions& options,
+               RingPlacement& placement,
+               std::string* error)
+{
+  placement = RingPlacement();
+  auto fail = [error](const std::string& message)
+  {
+    if (error)
+    {
+      *error = message;
+    }
+    return false;
+  };
+  if (valve.Annulus.size() < 3)
+  {
+    return fail("Cannot place a ring: the input has " +
+                (valve.HasAnnulusSet ? std::to_string(valve.Annulus.size()) + " NSET_ANNULUS nodes"
+                                     : std::string("no NSET_ANNULUS set")) +
+                "; the annulus needs at least 3 nodes (apply Point Cloud To Leaflet first).");
+  }
+  const ValveLandmarks& landmarks = valve.Landmarks;
+  std::string why;
+  placement.Size = options.Size;
+  if (options.AutoSize)
+  {
+    if (!ChooseRingSize(landmarks.Frame,
+                        landmarks.CommissureAngles,
+                        valve.Annulus,
+                        valve.FreeEdge,
+                        placement.Sizing,
+                        &why))
+    {
+      return fail("Cannot size the ring: " + why + "; turn AutoSize off and set RingSize.");
+    }
+    placement.Size = placement.Sizing.Size;
+  }
+  else if (!IsRingSize(placement.Size, &why))
+  {
+    return fail("Cannot place a ring: " + why + ".");
+  }
+  placement.Ring = MakeAnnuloplastyRing(placement.Size, options.Shape);
+  if (!MapAnnulusOntoRing(landmarks.Frame,
+                          landmarks.CommissureAngles,
+                          valve.Annulus,
+                          placement.Ring,
+                          options.Type,
+                          placement.Mapped,
+                          &why))
+  {
+    return fail("Cannot place a ring: " + why + ".");
+  }
+  for (std::size_t k = 0; k < valve.Annulus.size(); ++k)
+  {
+    const double moved = placement.Mapped.Displacement[k].norm();
+    if (placement.Mapped.Covered[k] && moved > placement.MaximumDisplacement)
+    {
+      placement.MaximumDisplacement = moved;
+      placement.MaximumDisplacementNode = valve.AnnulusNodes[k];
+    }
+  }
+  if (placement.MaximumDisplacement > LargeAnnulusMotion)
+  {
+    std::ostringstream warning;
+    warning << "The " << placement.Size << " mm ring moves annulus node "
+            << placement.MaximumDisplacementNode << " by " << placement.MaximumDisplacement
+            << " mm (more than " << LargeAnnulusMotion
+            << " mm): check the ring size and the valve frame.";
+    placement.Warnings.push_back(warning.str());
+  }
+  for (const Point3& p : placement.Ring.CentreLine(options.Type))
+  {
+    placement.CentreLine.push_back(landmarks.Frame.ToInput(p));
+  }
+  placement.Closed = options.Type == RingType::Complete;
+  return true;
+}
+
+std::vector<ValveMeasure> MeasureAfterRing(FEModel model,
+                                           const RingValve& valve,
+                                           const RingPlacement& placement)
+{
+  for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
+  {
+    model.Nodes[static_cast<std::size_t>(valve.AnnulusNodes[k])] +=
+      placement.Mapped.Displacement[k];
+  }
+  model.Landmarks = valve.Landmarks;
+  model.HasLandmarks = true;
+  return MeasureValve(model);
+}
+}

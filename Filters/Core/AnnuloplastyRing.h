@@ -44,11 +44,16 @@
  * A2 (annulus to free edge) ÷ 0.75, the sizer's anterior leaflet template spanning the ring's
  * AP diameter. A dilated measure can only read too large, so the chosen size is the smaller of
  * the two, rounded to the nearest label (even mm) and clamped to 24-40 mm.
+ *
+ * PlaceRing is the whole step Annuloplasty runs: size (or check the label), make the ring,
+ * map the annulus onto it; MeasureAfterRing measures the annulus the ring leaves.
  */
 #ifndef MitralKit_AnnuloplastyRing_h
 #define MitralKit_AnnuloplastyRing_h
 
+#include "FEModel.h"
 #include "ValveFrame.h"
+#include "ValveMeasures.h"
 
 #include <array>
 #include <string>
@@ -141,6 +146,54 @@ bool ChooseRingSize(const ValveFrame& frame,
                     const std::vector<Point3>& freeEdge,
                     RingSizing& sizing,
                     std::string* error);
+
+/// An annulus node moved farther than this (mm) is worth a warning: the ring is far from it.
+constexpr double LargeAnnulusMotion = 15.0;
+
+struct RingOptions
+{
+  RingType Type = RingType::Complete;
+  RingShape Shape = RingShape::Saddle;
+  bool AutoSize = true; ///< Carpentier's choice (ChooseRingSize) instead of Size
+  double Size = 30.0;   ///< label, mm, when AutoSize is off
+};
+
+/// The valve as PlaceRing reads it.
+struct RingValve
+{
+  std::vector<int> AnnulusNodes; ///< ids of the ANNULUS nodes (for messages and results)
+  std::vector<Point3> Annulus;   ///< their positions, input coordinates
+  std::vector<Point3> FreeEdge;  ///< the FREE_EDGE nodes' positions
+  bool HasAnnulusSet = true;     ///< false when the mesh has no ANNULUS set at all
+  ValveLandmarks Landmarks;
+};
+
+struct RingPlacement
+{
+  double Size = 0.0; ///< the label used, mm
+  RingSizing Sizing; ///< with AutoSize only
+  AnnuloplastyRing Ring;
+  AnnulusOnRing Mapped;             ///< per entry of RingValve::Annulus
+  double MaximumDisplacement = 0.0; ///< mm, over the covered annulus nodes
+  int MaximumDisplacementNode = -1; ///< its node id, −1 when none moves
+  std::vector<Point3> CentreLine;   ///< the ring's centre line in input coordinates
+  bool Closed = true;               ///< the centre line is a loop (a complete ring)
+  std::vector<std::string> Warnings;
+};
+
+/// Sizes, makes and places the ring of @p options on @p valve. False with @p error, a whole
+/// sentence naming the value, when the annulus has fewer than 3 nodes, the label is no ring
+/// size, the automatic size cannot be found or an arc of the annulus holds no node.
+bool PlaceRing(const RingValve& valve,
+               const RingOptions& options,
+               RingPlacement& placement,
+               std::string* error);
+
+/// The valve measures (MeasureValve) of @p model, the valve @p valve came from, with its annulus
+/// nodes moved onto the ring of @p placement and measured in the valve's own frame.
+std::vector<ValveMeasure> MeasureAfterRing(FEModel model,
+                                           const RingValve& valve,
+                                           const RingPlacement& placement);
 }
 
 #endif

@@ -2,7 +2,9 @@
 // The annuloplasty ring: labels, proportions (AP = 3/4 of the size, saddle height 15 %, the
 // straight intertrigonal side), its centroid on the frame's origin, the annulus nodes mapped
 // onto it by arc length (on the ring, in order, commissure onto commissure), the posterior band,
-// a rigidly moved frame and the automatic size on a valve of known dimensions.
+// a rigidly moved frame and the automatic size on a valve of known dimensions; the whole step
+// (PlaceRing: size, ring, mapping, largest motion and its warning, refusals) and the annulus
+// measured after the ring (MeasureAfterRing).
 #include "TestHarness.h"
 
 #include "AnnuloplastyRing.h"
@@ -248,6 +250,162 @@ void CheckSizing()
   CHECK(!mitral::ChooseRingSize(frame, { { 60.0, 300.0 } }, annulus, {}, sizing, &error));
   CHECK(error.find("0 nodes") != std::string::npos);
 }
+
+/// Length of the closed loop @p loop.
+double LoopLength(const std::vector<Point3>& loop)
+{
+  double length = 0.0;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    length += (loop[(k + 1) % loop.size()] - loop[k]).norm();
+  }
+  return length;
+}
+
+void CheckPlaceRing()
+{
+  // The valve of CheckSizing, moved: frame origin (5, -3, 2), axes rotated about a tilted axis.
+  mitral::RingValve valve;
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(0.8, Eigen::Vector3d(0.2, 0.4, 0.9).normalized()).toRotationMatrix();
+  valve.Landmarks.Frame.Origin = Point3(5.0, -3.0, 2.0);
+  valve.Landmarks.Frame.Axes = rotation.transpose(); // rows: the frame's axes in input space
+  const mitral::ValveFrame& frame = valve.Landmarks.Frame;
+  for (const Point3& p : EllipticAnnulus(72, 16.0, 16.0, 0.0, 0.0))
+  {
+    valve.Annulus.push_back(frame.ToInput(p));
+    valve.AnnulusNodes.push_back(100 + static_cast<int>(valve.AnnulusNodes.size()));
+  }
+  for (const Point3& p : EllipticAnnulus(72, 6.0, 6.0, 0.0, 0.0))
+  {
+    valve.FreeEdge.push_back(frame.ToInput(Point3(p.x(), p.y(), -12.0)));
+  }
+  mitral::RingOptions options; // automatic size, complete saddle ring
+  mitral::RingPlacement placement;
+  std::string error;
+  CHECK(mitral::PlaceRing(valve, options, placement, &error));
+  CHECK(placement.Size == 24.0 && placement.Sizing.Size == 24);
+  CHECK_NEAR(placement.Sizing.AnteriorLeafletHeight, std::hypot(10.0, 12.0), 1e-9);
+  CHECK_NEAR(placement.Ring.Anteroposterior, 18.0, 1e-12);
+  CHECK(placement.Closed && placement.Warnings.empty());
+  // The mapping is MapAnnulusOntoRing's; the largest motion its largest covered displacement.
+  mitral::AnnulusOnRing mapped;
+  CHECK(mitral::MapAnnulusOntoRing(frame,
+                                   valve.Landmarks.CommissureAngles,
+                                   valve.Annulus,
+                                   placement.Ring,
+                                   mitral::RingType::Complete,
+                                   mapped,
+                                   &error));
+  double largest = 0.0;
+  int largestNode = -1;
+  for (std::size_t k = 0; k < valve.Annulus.size(); ++k)
+  {
+    CHECK(placement.Mapped.Covered[k] == 1);
+    CHECK_NEAR((placement.Mapped.Displacement[k] - mapped.Displacement[k]).norm(), 0.0, 1e-12);
+    if (mapped.Displacement[k].norm() > largest)
+    {
+      largest = mapped.Displacement[k].norm();
+      largestNode = 100 + static_cast<int>(k);
+    }
+  }
+  CHECK_NEAR(placement.MaximumDisplacement, largest, 1e-12);
+  CHECK(placement.MaximumDisplacementNode == largestNode);
+  // Every node lands on the ring (in valve coordinates); the commissural nodes of this 32 mm
+  // wide annulus must come in to a ring 24 mm wide, 16 - 12 = 4 mm.
+  const std::vector<Point3> loop = Closed(placement.Ring.CentreLine(mitral::RingType::Complete));
+  for (std::size_t k = 0; k < valve.Annulus.size(); ++k)
+  {
+    const Point3 landed = frame.ToValve(valve.Annulus[k] + placement.Mapped.Displacement[k]);
+    CHECK(mitral::DistanceToPolyline(landed, loop) < 1e-9);
+  }
+  CHECK(largest >= 4.0);
+  // The centre line, in input coordinates.
+  const std::vector<Point3> line = placement.Ring.CentreLine(mitral::RingType::Complete);
+  CHECK(placement.CentreLine.size() == line.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < line.size(); ++k)
+  {
+    worst = std::max(worst, (placement.CentreLine[k] - frame.ToInput(line[k])).norm());
+  }
+  CHECK(worst < 1e-12);
+  std::cout << "PlaceRing: size " << placement.Size << " mm, largest annulus motion " << largest
+            << " mm (node " << largestNode << ")\n";
+
+  // The annulus after the ring: a fan of triangles over the annulus and its centre.
+  mitral::FEModel model;
+  model.Nodes.assign(100, frame.Origin);
+  model.Nodes.insert(model.Nodes.end(), valve.Annulus.begin(), valve.Annulus.end());
+  std::vector<int> annulusIds;
+  for (int k = 0; k < 72; ++k)
+  {
+    model.AddElement(mitral::ElementKind::Triangle, { 0, 100 + k, 100 + (k + 1) % 72 });
+    annulusIds.push_back(100 + k);
+  }
+  model.NodeSets.push_back({ "ANNULUS", annulusIds });
+  const double before = mitral::FindMeasure(mitral::MeasureValve(model), "AnnulusPerimeter");
+  const std::vector<mitral::ValveMeasure> after = mitral::MeasureAfterRing(model, valve, placement);
+  std::vector<Point3> moved;
+  for (std::size_t k = 0; k < valve.Annulus.size(); ++k)
+  {
+    moved.push_back(valve.Annulus[k] + placement.Mapped.Displacement[k]);
+  }
+  CHECK_NEAR(before, LoopLength(valve.Annulus), 1e-9);
+  CHECK_NEAR(mitral::FindMeasure(after, "AnnulusPerimeter"), LoopLength(moved), 1e-9);
+  CHECK_NEAR(
+    mitral::FindMeasure(after, "AnnulusPerimeter"), LoopLength(line), 0.01 * LoopLength(line));
+  std::cout << "MeasureAfterRing: annulus perimeter " << before << " -> "
+            << mitral::FindMeasure(after, "AnnulusPerimeter") << " mm (ring " << LoopLength(line)
+            << " mm)\n";
+
+  // A posterior band covers the posterior nodes only; its centre line is open.
+  options.Type = mitral::RingType::PosteriorBand;
+  options.AutoSize = false;
+  options.Size = 32.0;
+  CHECK(mitral::PlaceRing(valve, options, placement, &error));
+  CHECK(!placement.Closed && placement.Size == 32.0);
+  int covered = 0;
+  for (std::size_t k = 0; k < valve.Annulus.size(); ++k)
+  {
+    covered += placement.Mapped.Covered[k];
+    CHECK(!placement.Mapped.Covered[k] || !placement.Mapped.Anterior[k]);
+  }
+  CHECK(covered > 0 && covered < 72);
+
+  // A 24 mm ring on a 40 mm radius annulus moves nodes farther than LargeAnnulusMotion.
+  mitral::RingValve wide = valve;
+  wide.Annulus.clear();
+  for (const Point3& p : EllipticAnnulus(72, 40.0, 40.0, 0.0, 0.0))
+  {
+    wide.Annulus.push_back(frame.ToInput(p));
+  }
+  options = mitral::RingOptions();
+  options.AutoSize = false;
+  options.Size = 24.0;
+  CHECK(mitral::PlaceRing(wide, options, placement, &error));
+  CHECK(placement.MaximumDisplacement > mitral::LargeAnnulusMotion);
+  CHECK(placement.Warnings.size() == 1u &&
+        placement.Warnings[0].find("The 24 mm ring moves annulus node") == 0);
+
+  // Refusals.
+  options.Size = 31.0;
+  CHECK(!mitral::PlaceRing(valve, options, placement, &error));
+  CHECK(error.find("Cannot place a ring: ") == 0 && error.find("31") != std::string::npos);
+  mitral::RingValve small = valve;
+  small.Annulus.resize(2);
+  small.AnnulusNodes.resize(2);
+  CHECK(!mitral::PlaceRing(small, mitral::RingOptions(), placement, &error));
+  CHECK(error.find("the input has 2 NSET_ANNULUS nodes") != std::string::npos);
+  small.Annulus.clear();
+  small.HasAnnulusSet = false;
+  CHECK(!mitral::PlaceRing(small, mitral::RingOptions(), placement, &error));
+  CHECK(error.find("the input has no NSET_ANNULUS set") != std::string::npos);
+  mitral::RingValve noFreeEdge = valve;
+  noFreeEdge.FreeEdge.clear();
+  CHECK(!mitral::PlaceRing(noFreeEdge, mitral::RingOptions(), placement, &error));
+  CHECK(error.find("Cannot size the ring: ") == 0 &&
+        error.find("turn AutoSize off and set RingSize.") != std::string::npos);
+}
 }
 
 int main()
@@ -259,5 +417,6 @@ int main()
   }
   CheckRigidMotion();
   CheckSizing();
+  CheckPlaceRing();
   return mitraltest::Finish("TestAnnuloplastyRing");
 }
