@@ -2,7 +2,6 @@
 #include "vtkEdgeToEdgeRepair.h"
 
 #include "EdgeToEdgeStitch.h"
-#include "MeshQuality.h"
 #include "MitralArrays.h"
 #include "MitralParallel.h"
 
@@ -19,7 +18,6 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkEdgeToEdgeRepair);
@@ -31,19 +29,9 @@ const char* const StitchArrays[] = { "NSET_STITCH_ANTERIOR",
                                      "NSET_STITCH_POSTERIOR",
                                      "StitchDisplacement" };
 
-double WorstAngle(const mitral::SurfaceCut& mesh)
+bool IsLeafletCell(int type)
 {
-  mitral::QualitySummary quality;
-  for (const mitral::CutFace& face : mesh.Kept)
-  {
-    std::vector<Point3> corners;
-    for (int id : face.Nodes)
-    {
-      corners.push_back(mesh.Nodes[static_cast<std::size_t>(id)]);
-    }
-    quality.Add(corners.data(), static_cast<int>(corners.size()));
-  }
-  return quality.MinimumAngle;
+  return type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON;
 }
 }
 
@@ -102,37 +90,19 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
                   << " array; apply Point Cloud To Leaflet first.");
     return 1;
   }
-  double width = this->StitchWidth;
-  double armLength = 0.0;
-  if (this->Device != CUSTOM)
-  {
-    const mitral::ClipDevice& device = mitral::ClipDevices()[this->Device - 1];
-    width = device.GraspWidth;
-    armLength = device.ArmLength;
-  }
-  const mitral::ValveLandmarks landmarks = mitral::LandmarksOf(input);
-  const double position = this->UseStitchPoint
-                            ? landmarks.Frame.AngleDegrees(Point3(
-                                this->StitchPoint[0], this->StitchPoint[1], this->StitchPoint[2]))
-                            : this->Position;
 
   // The leaflet surface, each face's parent its input element.
+  mitral::StitchValve valve;
   const vtkIdType inPoints = input->GetNumberOfPoints();
-  mitral::SurfaceCut mesh;
-  mesh.InputNodeCount = static_cast<int>(inPoints);
-  mesh.Nodes.resize(static_cast<std::size_t>(inPoints));
-  mesh.OnPlane.assign(static_cast<std::size_t>(inPoints), 0u);
-  for (vtkIdType p = 0; p < inPoints; ++p)
-  {
-    input->GetPoint(p, mesh.Nodes[static_cast<std::size_t>(p)].data());
-  }
+  valve.Surface.InputNodeCount = static_cast<int>(inPoints);
+  valve.Surface.Nodes = mitral::NodesOf(input);
+  valve.Surface.OnPlane.assign(static_cast<std::size_t>(inPoints), 0u);
+  valve.FreeEdge = mitral::SetMembers(freeEdgeSet, static_cast<std::size_t>(inPoints));
   std::vector<vtkIdType> leafletCell, otherCells;
-  std::vector<mitral::LeafletSide> side;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
-    const int type = input->GetCellType(c);
-    if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON)
+    if (!IsLeafletCell(input->GetCellType(c)))
     {
       otherCells.push_back(c);
       continue;
@@ -141,35 +111,31 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
     mitral::CutFace face;
     face.Parent = static_cast<int>(leafletCell.size());
     face.Original = true;
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      face.Nodes.push_back(static_cast<int>(ids->GetId(k)));
-    }
-    mesh.Kept.push_back(face);
+    face.Nodes.assign(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+    valve.Surface.Kept.push_back(face);
     leafletCell.push_back(c);
-    side.push_back(mitral::InSet(anteriorSet, c)    ? mitral::LeafletSide::Anterior
-                   : mitral::InSet(posteriorSet, c) ? mitral::LeafletSide::Posterior
-                                                    : mitral::LeafletSide::None);
+    valve.Sides.push_back(mitral::InSet(anteriorSet, c)    ? mitral::LeafletSide::Anterior
+                          : mitral::InSet(posteriorSet, c) ? mitral::LeafletSide::Posterior
+                                                           : mitral::LeafletSide::None);
   }
-  const double angleBefore = WorstAngle(mesh);
-  std::vector<char> isFreeEdge(static_cast<std::size_t>(inPoints), 0);
-  for (vtkIdType p = 0; p < inPoints; ++p)
+  valve.Landmarks = mitral::LandmarksOf(input);
+  mitral::StitchOptions options;
+  options.Position = this->Position;
+  options.UseStitchPoint = this->UseStitchPoint;
+  options.StitchPoint = Point3(this->StitchPoint[0], this->StitchPoint[1], this->StitchPoint[2]);
+  options.Width = this->StitchWidth;
+  options.Device = this->Device;
+  mitral::StitchedLeaflets stitched;
+  std::string error;
+  auto progress = [this](double fraction) { this->UpdateProgress(fraction); };
+  if (!mitral::StitchLeaflets(valve, options, stitched, &error, progress))
   {
-    isFreeEdge[static_cast<std::size_t>(p)] = mitral::InSet(freeEdgeSet, p);
-  }
-  this->UpdateProgress(0.3);
-  mitral::StitchPlacement stitch;
-  std::string why;
-  if (!mitral::PlaceEdgeToEdgeStitch(
-        mesh, isFreeEdge, side, landmarks, position, width, stitch, &why))
-  {
-    vtkErrorMacro(<< "Cannot stitch: " << why << ".");
+    vtkErrorMacro(<< error);
     return 1;
   }
-  this->UpdateProgress(0.6);
+  const mitral::SurfaceCut& mesh = stitched.Mesh;
 
-  // Points: the input's, then the inserted ones (their data interpolated along their edge; a
-  // node set holds a new node when it holds both ends).
+  // Points: the input's, then the inserted ones (their data interpolated along their edge).
   const vtkIdType total = static_cast<vtkIdType>(mesh.Nodes.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -184,40 +150,14 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
   {
     outPD->CopyFieldOff(name);
   }
-  outPD->CopyAllocate(inPD, total);
-  for (vtkIdType p = 0; p < inPoints; ++p)
-  {
-    outPD->CopyData(inPD, p, p);
-  }
-  for (std::size_t k = 0; k < mesh.NewNodes.size(); ++k)
-  {
-    const mitral::EdgePoint& e = mesh.NewNodes[k];
-    const vtkIdType id = inPoints + static_cast<vtkIdType>(k);
-    for (int a = 0; a < outPD->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* array = outPD->GetArray(a);
-      if (!array)
-      {
-        continue;
-      }
-      const bool isSet =
-        std::string(array->GetName() ? array->GetName() : "").rfind("NSET_", 0) == 0;
-      array->InsertTuple(id, array->GetTuple(e.A));
-      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
-      {
-        const double va = array->GetComponent(e.A, c);
-        const double vb = array->GetComponent(e.B, c);
-        array->SetComponent(id, c, isSet ? std::min(va, vb) : (1.0 - e.T) * va + e.T * vb);
-      }
-    }
-  }
+  mitral::InterpolateCutPointData(inPD, mesh, outPD);
   auto anteriorOut = mitral::NewSetArray("NSET_STITCH_ANTERIOR", total);
   auto posteriorOut = mitral::NewSetArray("NSET_STITCH_POSTERIOR", total);
-  for (int id : stitch.Anterior)
+  for (int id : stitched.Placement.Anterior)
   {
     anteriorOut->SetValue(id, 1);
   }
-  for (int id : stitch.Posterior)
+  for (int id : stitched.Placement.Posterior)
   {
     posteriorOut->SetValue(id, 1);
   }
@@ -225,10 +165,9 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
   motion->SetName("StitchDisplacement");
   motion->SetNumberOfComponents(3);
   motion->SetNumberOfTuples(total);
-  const std::vector<Point3> displacement = mitral::StitchDisplacements(mesh.Nodes, stitch);
   for (vtkIdType p = 0; p < total; ++p)
   {
-    motion->SetTuple(p, displacement[static_cast<std::size_t>(p)].data());
+    motion->SetTuple(p, stitched.Displacement[static_cast<std::size_t>(p)].data());
   }
   outPD->AddArray(anteriorOut);
   outPD->AddArray(posteriorOut);
@@ -239,17 +178,13 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
   const vtkIdType cells = static_cast<vtkIdType>(mesh.Kept.size() + otherCells.size());
   outCD->CopyAllocate(inCD, cells);
   output->Allocate(cells);
-  vtkNew<vtkIdList> corners;
   for (const mitral::CutFace& face : mesh.Kept)
   {
     const vtkIdType parent = leafletCell[static_cast<std::size_t>(face.Parent)];
-    corners->SetNumberOfIds(static_cast<vtkIdType>(face.Nodes.size()));
-    for (std::size_t k = 0; k < face.Nodes.size(); ++k)
-    {
-      corners->SetId(static_cast<vtkIdType>(k), face.Nodes[k]);
-    }
+    ids->SetNumberOfIds(static_cast<vtkIdType>(face.Nodes.size()));
+    std::copy(face.Nodes.begin(), face.Nodes.end(), ids->GetPointer(0));
     const int type = face.Original ? input->GetCellType(parent) : VTK_TRIANGLE;
-    outCD->CopyData(inCD, parent, output->InsertNextCell(type, corners));
+    outCD->CopyData(inCD, parent, output->InsertNextCell(type, ids));
   }
   for (vtkIdType c : otherCells)
   {
@@ -260,18 +195,16 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
 
   vtkFieldData* fieldData = output->GetFieldData();
   fieldData->ShallowCopy(input->GetFieldData());
-  mitral::SetFieldValue(fieldData, "StitchWidth", width);
-  mitral::SetFieldValue(fieldData, "StitchPairCount", static_cast<double>(stitch.Anterior.size()));
-  mitral::SetFieldValue(fieldData, "StitchPosition", position);
-  mitral::SetFieldValue(fieldData, "StitchFraction", stitch.Fraction);
-  mitral::SetFieldValue(fieldData, "StitchArmLength", armLength);
-  const double angleAfter = WorstAngle(mesh);
-  mitral::SetFieldValue(fieldData, "MinimumAngle", angleAfter);
-  if (angleAfter < angleBefore - 1e-9)
+  mitral::SetFieldValue(fieldData, "StitchWidth", stitched.Width);
+  mitral::SetFieldValue(
+    fieldData, "StitchPairCount", static_cast<double>(stitched.Placement.Anterior.size()));
+  mitral::SetFieldValue(fieldData, "StitchPosition", stitched.Position);
+  mitral::SetFieldValue(fieldData, "StitchFraction", stitched.Placement.Fraction);
+  mitral::SetFieldValue(fieldData, "StitchArmLength", stitched.ArmLength);
+  mitral::SetFieldValue(fieldData, "MinimumAngle", stitched.MinimumAngleAfter);
+  for (const std::string& warning : stitched.Warnings)
   {
-    vtkWarningMacro(
-      << "The nodes inserted for the stitch lowered the leaflet's smallest angle from "
-      << angleBefore << " to " << angleAfter << " degrees.");
+    vtkWarningMacro(<< warning);
   }
   output->Squeeze();
   this->UpdateProgress(1.0);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "EdgeToEdgeStitch.h"
 
+#include "MeshQuality.h"
 #include "SuturePairing.h"
 
 #include <algorithm>
@@ -324,5 +325,86 @@ const ClipDevice* ClipDevices()
     { "PASCAL", 10.0, 10.0 },         { "PASCAL Ace", 6.0, 10.0 },
   };
   return devices;
+}
+}
+
+namespace mitral
+{
+double SmallestAngle(const SurfaceCut& mesh)
+{
+  QualitySummary quality;
+  for (const CutFace& face : mesh.Kept)
+  {
+    std::vector<Point3> corners;
+    for (int id : face.Nodes)
+    {
+      corners.push_back(mesh.Nodes[static_cast<std::size_t>(id)]);
+    }
+    quality.Add(corners.data(), static_cast<int>(corners.size()));
+  }
+  return quality.MinimumAngle;
+}
+
+bool StitchLeaflets(const StitchValve& valve,
+                    const StitchOptions& options,
+                    StitchedLeaflets& result,
+                    std::string* error,
+                    const std::function<void(double)>& progress)
+{
+  result = StitchedLeaflets();
+  auto fail = [error](const std::string& why)
+  {
+    if (error)
+    {
+      *error = "Cannot stitch: " + why + ".";
+    }
+    return false;
+  };
+  if (options.Device < 0 || options.Device > ClipDeviceCount)
+  {
+    return fail("Device " + std::to_string(options.Device) +
+                " is neither 0 (Custom) nor one of the clips 1-" + std::to_string(ClipDeviceCount));
+  }
+  result.Width = options.Width;
+  if (options.Device > 0)
+  {
+    const ClipDevice& device = ClipDevices()[options.Device - 1];
+    result.Width = device.GraspWidth;
+    result.ArmLength = device.ArmLength;
+  }
+  result.Position = options.UseStitchPoint ? valve.Landmarks.Frame.AngleDegrees(options.StitchPoint)
+                                           : options.Position;
+  result.Mesh = valve.Surface;
+  result.MinimumAngleBefore = SmallestAngle(result.Mesh);
+  if (progress)
+  {
+    progress(0.3);
+  }
+  std::string why;
+  if (!PlaceEdgeToEdgeStitch(result.Mesh,
+                             valve.FreeEdge,
+                             valve.Sides,
+                             valve.Landmarks,
+                             result.Position,
+                             result.Width,
+                             result.Placement,
+                             &why))
+  {
+    return fail(why);
+  }
+  if (progress)
+  {
+    progress(0.6);
+  }
+  result.Displacement = StitchDisplacements(result.Mesh.Nodes, result.Placement);
+  result.MinimumAngleAfter = SmallestAngle(result.Mesh);
+  if (result.MinimumAngleAfter < result.MinimumAngleBefore - 1e-9)
+  {
+    std::ostringstream warning;
+    warning << "The nodes inserted for the stitch lowered the leaflet's smallest angle from "
+            << result.MinimumAngleBefore << " to " << result.MinimumAngleAfter << " degrees.";
+    result.Warnings.push_back(warning.str());
+  }
+  return true;
 }
 }

@@ -26,6 +26,10 @@
  * (open, from commissure to commissure) or several chains, which are then taken in order of
  * angle from the anterolateral commissure (a resection gap is skipped, its length not counted);
  * a stitch may not span such a gap.
+ *
+ * StitchLeaflets is the whole step EdgeToEdgeRepair runs: the position (an angle, or the angle
+ * of a picked point), the width (given, or a clip device's), the placement, the stitch
+ * displacements and the leaflet's smallest angle before and after the inserted nodes.
  */
 #ifndef MitralKit_EdgeToEdgeStitch_h
 #define MitralKit_EdgeToEdgeStitch_h
@@ -33,6 +37,7 @@
 #include "SurfaceCut.h"
 #include "ValveFrame.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -93,6 +98,49 @@ struct ClipDevice
 /// The clip devices of the Device preset: ClipDevices()[k - 1] is preset k (0 is Custom).
 const ClipDevice* ClipDevices();
 constexpr int ClipDeviceCount = 8;
+
+struct StitchOptions
+{
+  double Position = 0.0;               ///< valve-frame degrees, unless UseStitchPoint
+  bool UseStitchPoint = false;         ///< place the stitch at the angle of StitchPoint instead
+  Point3 StitchPoint = Point3::Zero(); ///< input coordinates
+  double Width = 6.0;                  ///< mm along each free edge, for Device 0 (Custom)
+  int Device = 0;                      ///< 0: Custom; k: the clip ClipDevices()[k − 1]
+};
+
+/// The leaflet surface as StitchLeaflets reads it.
+struct StitchValve
+{
+  SurfaceCut Surface;         ///< Kept: the leaflet elements, each face's Parent its index in Kept
+  std::vector<char> FreeEdge; ///< per node: in FREE_EDGE
+  std::vector<LeafletSide> Sides; ///< per face of Surface.Kept
+  ValveLandmarks Landmarks;
+};
+
+struct StitchedLeaflets
+{
+  SurfaceCut Mesh;                   ///< the surface with the nodes the stitch inserted
+  StitchPlacement Placement;         ///< node ids of Mesh
+  std::vector<Point3> Displacement;  ///< per node of Mesh (StitchDisplacements)
+  double Position = 0.0;             ///< valve-frame degrees used
+  double Width = 0.0;                ///< mm used
+  double ArmLength = 0.0;            ///< mm, the clip's (0 for a custom stitch)
+  double MinimumAngleBefore = 180.0; ///< degrees, over the leaflet faces
+  double MinimumAngleAfter = 180.0;  ///< degrees, with the inserted nodes
+  std::vector<std::string> Warnings;
+};
+
+/// The smallest angle (degrees) of the Kept faces of @p mesh.
+double SmallestAngle(const SurfaceCut& mesh);
+
+/// Places the stitch of @p options on @p valve. False with @p error, a whole sentence naming the
+/// value, when the device is unknown or the stitch cannot be placed; @p progress receives 0.3 and
+/// 0.6.
+bool StitchLeaflets(const StitchValve& valve,
+                    const StitchOptions& options,
+                    StitchedLeaflets& result,
+                    std::string* error,
+                    const std::function<void(double)>& progress = {});
 }
 
 #endif

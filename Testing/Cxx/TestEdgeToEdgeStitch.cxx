@@ -2,14 +2,19 @@
 // mitral::PlaceEdgeToEdgeStitch on an analytic conical valve whose anterior leaflet has finer
 // nodes than its posterior one: the position's fraction, pairing order and count, the inserted
 // nodes, a conforming mesh, the displacements, and the stitches that cannot be placed; the
-// closure measures' split of the orifice at a stitch, against the circle's segments.
+// closure measures' split of the orifice at a stitch, against the circle's segments; the whole
+// step (StitchLeaflets: clip devices, a picked point, the displacements, the smallest angle
+// before and after, progress and refusals).
 #include "ClosureMeasures.h"
 #include "EdgeToEdgeStitch.h"
 #include "MeshQuality.h"
 #include "TestHarness.h"
 
 #include <cmath>
+#include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 using mitral::Point3;
 
@@ -294,6 +299,97 @@ void TestDevices()
   CHECK(std::string(devices[3].Name) == "MitraClip G4 NTW" && devices[3].GraspWidth == 6.0);
   CHECK(std::string(devices[6].Name) == "PASCAL" && devices[6].GraspWidth == 10.0);
 }
+
+void TestStitchLeaflets()
+{
+  const Cone cone = MakeCone();
+  mitral::StitchValve valve;
+  valve.Surface = cone.Mesh;
+  valve.FreeEdge = cone.FreeEdge;
+  valve.Sides = cone.Side;
+  valve.Landmarks = cone.Landmarks;
+  mitral::StitchOptions options; // custom 6 mm stitch at A2-P2
+  mitral::StitchedLeaflets result;
+  std::string error;
+  std::vector<double> progress;
+  CHECK(mitral::StitchLeaflets(
+    valve, options, result, &error, [&](double f) { progress.push_back(f); }));
+  CHECK(progress == std::vector<double>({ 0.3, 0.6 }));
+  CHECK(result.Width == 6.0 && result.ArmLength == 0.0 && result.Position == 0.0);
+  // The same placement as PlaceEdgeToEdgeStitch on its own.
+  mitral::SurfaceCut direct = cone.Mesh;
+  mitral::StitchPlacement placement;
+  std::string why;
+  CHECK(mitral::PlaceEdgeToEdgeStitch(
+    direct, cone.FreeEdge, cone.Side, cone.Landmarks, 0.0, 6.0, placement, &why));
+  CHECK(result.Placement.Anterior == placement.Anterior);
+  CHECK(result.Placement.Posterior == placement.Posterior);
+  CHECK(result.Mesh.Nodes.size() == direct.Nodes.size() &&
+        result.Mesh.Kept.size() == direct.Kept.size());
+  CHECK_NEAR(result.Placement.Fraction, 0.5, 1e-12);
+  // Each pair meets at its midpoint; every other node stays.
+  CHECK(result.Displacement.size() == result.Mesh.Nodes.size());
+  std::vector<char> stitched(result.Mesh.Nodes.size(), 0);
+  for (std::size_t k = 0; k < placement.Anterior.size(); ++k)
+  {
+    const auto a = static_cast<std::size_t>(placement.Anterior[k]);
+    const auto b = static_cast<std::size_t>(placement.Posterior[k]);
+    const Point3 middle = 0.5 * (result.Mesh.Nodes[a] + result.Mesh.Nodes[b]);
+    CHECK_NEAR((result.Mesh.Nodes[a] + result.Displacement[a] - middle).norm(), 0.0, 1e-12);
+    CHECK_NEAR((result.Mesh.Nodes[b] + result.Displacement[b] - middle).norm(), 0.0, 1e-12);
+    stitched[a] = stitched[b] = 1;
+  }
+  for (std::size_t p = 0; p < stitched.size(); ++p)
+  {
+    CHECK(stitched[p] || result.Displacement[p].norm() == 0.0);
+  }
+  // The smallest angles, and the warning exactly when the inserted nodes lowered it.
+  CHECK_NEAR(result.MinimumAngleBefore, WorstAngle(cone.Mesh), 1e-12);
+  CHECK_NEAR(result.MinimumAngleAfter, WorstAngle(direct), 1e-12);
+  CHECK(result.MinimumAngleAfter <= result.MinimumAngleBefore);
+  const bool lowered = result.MinimumAngleAfter < result.MinimumAngleBefore - 1e-9;
+  CHECK(result.Warnings.size() == (lowered ? 1u : 0u));
+  if (lowered)
+  {
+    CHECK(result.Warnings[0].find("lowered the leaflet's smallest angle") != std::string::npos);
+  }
+  std::cout << "StitchLeaflets: " << placement.Anterior.size() << " pairs, "
+            << result.Mesh.NewNodes.size() << " nodes inserted, smallest angle "
+            << result.MinimumAngleBefore << " -> " << result.MinimumAngleAfter << " degrees\n";
+
+  // A clip device sets the width and the arm length; the PASCAL grasps 10 mm.
+  options.Device = 7;
+  CHECK(mitral::StitchLeaflets(valve, options, result, &error));
+  CHECK(result.Width == 10.0 && result.ArmLength == mitral::ClipDevices()[6].ArmLength);
+  CHECK(result.Placement.Anterior.size() > placement.Anterior.size());
+
+  // A picked point on the anterior free edge at 30 degrees places the stitch at 30 degrees.
+  options = mitral::StitchOptions();
+  options.UseStitchPoint = true;
+  options.Position = -50.0; // ignored
+  const double t = 30.0 / mitral::DegreesPerRadian;
+  options.StitchPoint = Point3(FreeEdgeRadius * std::cos(t), FreeEdgeRadius * std::sin(t), -5.0);
+  CHECK(mitral::StitchLeaflets(valve, options, result, &error));
+  CHECK_NEAR(result.Position, 30.0, 1e-9);
+  mitral::StitchOptions at30;
+  at30.Position = 30.0;
+  mitral::StitchedLeaflets expected;
+  CHECK(mitral::StitchLeaflets(valve, at30, expected, &error));
+  CHECK(result.Placement.Anterior == expected.Placement.Anterior);
+  CHECK_NEAR(result.Placement.Fraction, expected.Placement.Fraction, 1e-9);
+  CHECK_NEAR(expected.Placement.Fraction, (90.0 - 30.0) / 180.0, 1e-12);
+
+  // Refusals: whole sentences naming the value.
+  options = mitral::StitchOptions();
+  options.Device = 9;
+  CHECK(!mitral::StitchLeaflets(valve, options, result, &error));
+  CHECK(error == "Cannot stitch: Device 9 is neither 0 (Custom) nor one of the clips 1-8.");
+  options.Device = 0;
+  options.Width = 40.0;
+  CHECK(!mitral::StitchLeaflets(valve, options, result, &error));
+  CHECK(error.find("Cannot stitch: StitchWidth 40 mm is wider than the anterior free edge") == 0);
+  CHECK(error.back() == '.');
+}
 }
 
 /// An open annulus (a circle of radius 10, no leaflet over it) with stitch nodes whose centre
@@ -358,5 +454,6 @@ int main()
   TestPairing(-50.0);
   TestBad();
   TestDevices();
+  TestStitchLeaflets();
   return mitraltest::Finish("TestEdgeToEdgeStitch");
 }
