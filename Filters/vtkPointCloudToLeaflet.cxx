@@ -1,15 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPointCloudToLeaflet.h"
 
-#include "CloudOrdering.h"
 #include "LeafletBuilder.h"
 #include "MitralArrays.h"
 #include "MitralParallel.h"
 
-#include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -17,101 +14,14 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPointSet.h"
 #include "vtkPoints.h"
-#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <cctype>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkPointCloudToLeaflet);
-
-namespace
-{
-vtkDataArray* FindColumn(vtkTable* table, const char* wanted)
-{
-  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-  {
-    const char* name = table->GetColumnName(c);
-    if (name && std::string(name).size() == 1 &&
-        std::tolower(static_cast<unsigned char>(name[0])) == wanted[0])
-    {
-      return vtkDataArray::SafeDownCast(table->GetColumn(c));
-    }
-  }
-  return nullptr;
-}
-
-/// The cloud's coordinates from a point set or from the x, y, z columns of a table.
-bool ReadCloud(vtkDataObject* input, std::vector<mitral::Point3>& points, std::string& error)
-{
-  if (auto* pointSet = vtkPointSet::SafeDownCast(input))
-  {
-    const vtkIdType n = pointSet->GetNumberOfPoints();
-    points.resize(static_cast<std::size_t>(n));
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      pointSet->GetPoint(k, points[static_cast<std::size_t>(k)].data());
-    }
-    return true;
-  }
-  auto* table = vtkTable::SafeDownCast(input);
-  if (!table)
-  {
-    error = std::string("the input is a ") + (input ? input->GetClassName() : "null object") +
-            "; a point set or a table with x, y, z columns is needed";
-    return false;
-  }
-  if (table->GetNumberOfRows() == 0)
-  {
-    return true; // an empty cloud (e.g. this rank's piece); the caller decides
-  }
-  vtkDataArray* columns[3] = { FindColumn(table, "x"),
-                               FindColumn(table, "y"),
-                               FindColumn(table, "z") };
-  if (!columns[0] || !columns[1] || !columns[2])
-  {
-    error = "the input table needs numeric columns named x, y and z; it has";
-    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-    {
-      const char* name = table->GetColumnName(c);
-      error += std::string(c ? ", '" : " '") + (name ? name : "") + "'";
-    }
-    if (table->GetNumberOfColumns() == 0)
-    {
-      error += " no columns";
-    }
-    return false;
-  }
-  const vtkIdType n = table->GetNumberOfRows();
-  points.resize(static_cast<std::size_t>(n));
-  for (vtkIdType k = 0; k < n; ++k)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      points[static_cast<std::size_t>(k)][a] = columns[a]->GetComponent(k, 0);
-    }
-  }
-  return true;
-}
-
-vtkSmartPointer<vtkDoubleArray> NewVectorArray(const char* name,
-                                               const std::vector<mitral::Point3>& v)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-  for (std::size_t e = 0; e < v.size(); ++e)
-  {
-    array->SetTypedTuple(static_cast<vtkIdType>(e), v[e].data());
-  }
-  return array;
-}
-}
 
 vtkPointCloudToLeaflet::vtkPointCloudToLeaflet() = default;
 
@@ -164,7 +74,7 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
 
   std::vector<mitral::Point3> points;
   std::string error;
-  if (!ReadCloud(input, points, error))
+  if (!mitral::ReadCloudPoints(input, points, error))
   {
     vtkErrorMacro(<< "Cannot build a leaflet: " << error << ".");
     return 1;
@@ -172,28 +82,6 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
   if (points.empty() && mitral::RunsInParallel())
   {
     return 1; // this rank holds no piece of the cloud
-  }
-  int columns = this->CircumferentialPoints;
-  mitral::CloudShape shape;
-  if (columns == AUTO)
-  {
-    if (!mitral::InferCloudShape(points, shape, &error))
-    {
-      vtkErrorMacro(<< "Cannot build a leaflet with CircumferentialPoints = 0 (Auto): " << error
-                    << ".");
-      return 1;
-    }
-    columns = shape.Columns;
-    vtkDebugMacro(<< "CircumferentialPoints Auto: the cloud of " << points.size()
-                  << " points is " << shape.Columns << " columns x " << shape.Rows
-                  << " rows (between-column jumps at least " << shape.JumpRatio
-                  << " times the longest step inside a column).");
-  }
-  mitral::PointCloud cloud;
-  if (!mitral::MakePointCloud(std::move(points), columns, cloud, &error))
-  {
-    vtkErrorMacro(<< "Cannot build a leaflet: " << error << ".");
-    return 1;
   }
   mitral::LeafletParameters parameters;
   parameters.CircumferentialResolution = this->CircumferentialResolution;
@@ -208,10 +96,19 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
   parameters.AnteriorArc = this->AnteriorArc;
   mitral::Leaflet leaflet;
   auto progress = [this](double fraction) { this->UpdateProgress(0.8 * fraction); };
-  if (!mitral::BuildLeaflet(cloud, parameters, leaflet, &error, progress))
+  if (!mitral::BuildLeafletFromPoints(
+        std::move(points), this->CircumferentialPoints, parameters, leaflet, &error, progress))
   {
-    vtkErrorMacro(<< "Cannot build a leaflet: " << error << ".");
+    vtkErrorMacro(<< error);
     return 1;
+  }
+  const mitral::CloudShape& shape = leaflet.Shape;
+  if (shape.Columns > 0)
+  {
+    vtkDebugMacro(<< "CircumferentialPoints Auto: the cloud of " << shape.Columns * shape.Rows
+                  << " points is " << shape.Columns << " columns x " << shape.Rows
+                  << " rows (between-column jumps at least " << shape.JumpRatio
+                  << " times the longest step inside a column).");
   }
   for (const std::string& warning : leaflet.Warnings)
   {
@@ -225,17 +122,16 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
   vtkNew<vtkPoints> nodes;
   nodes->SetDataTypeToDouble();
   nodes->SetNumberOfPoints(nodeCount);
-  auto annulus = mitral::NewSetArray("NSET_ANNULUS", nodeCount);
-  auto freeEdge = mitral::NewSetArray("NSET_FREE_EDGE", nodeCount);
+  std::vector<char> annulus(g.Nodes.size()), freeEdge(g.Nodes.size());
   for (vtkIdType id = 0; id < nodeCount; ++id)
   {
     nodes->SetPoint(id, g.Nodes[static_cast<std::size_t>(id)].data());
-    annulus->SetValue(id, mesh.IsAnnulusNode(static_cast<int>(id)) ? 1 : 0);
-    freeEdge->SetValue(id, mesh.IsFreeEdgeNode(static_cast<int>(id)) ? 1 : 0);
+    annulus[static_cast<std::size_t>(id)] = mesh.IsAnnulusNode(static_cast<int>(id));
+    freeEdge[static_cast<std::size_t>(id)] = mesh.IsFreeEdgeNode(static_cast<int>(id));
   }
   output->SetPoints(nodes);
-  output->GetPointData()->AddArray(annulus);
-  output->GetPointData()->AddArray(freeEdge);
+  output->GetPointData()->AddArray(mitral::NewSetArray("NSET_ANNULUS", annulus));
+  output->GetPointData()->AddArray(mitral::NewSetArray("NSET_FREE_EDGE", freeEdge));
   this->UpdateProgress(0.85);
 
   // Elements.
@@ -279,8 +175,8 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
   {
     cellData->AddArray(segment);
   }
-  cellData->AddArray(NewVectorArray("FiberDirection", mesh.FiberDirection));
-  cellData->AddArray(NewVectorArray("CrossFiberDirection", mesh.CrossFiberDirection));
+  cellData->AddArray(mitral::NewVectorArray("FiberDirection", mesh.FiberDirection));
+  cellData->AddArray(mitral::NewVectorArray("CrossFiberDirection", mesh.CrossFiberDirection));
 
   // Frame, landmarks and measures.
   const mitral::LeafletMeasures& measures = leaflet.Measures;

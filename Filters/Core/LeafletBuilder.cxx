@@ -183,3 +183,35 @@ bool BuildLeaflet(const PointCloud& cloud,
   return true;
 }
 }
+
+namespace mitral
+{
+bool BuildLeafletFromPoints(std::vector<Point3> points,
+                            int columns,
+                            const LeafletParameters& parameters,
+                            Leaflet& leaflet,
+                            std::string* error,
+                            const std::function<void(double)>& progress)
+{
+  leaflet = Leaflet();
+  std::string why;
+  CloudShape shape;
+  if (columns == 0)
+  {
+    if (!InferCloudShape(points, shape, &why))
+    {
+      return Fail(error,
+                  "Cannot build a leaflet with CircumferentialPoints = 0 (Auto): " + why + ".");
+    }
+    columns = shape.Columns;
+  }
+  PointCloud cloud;
+  if (!MakePointCloud(std::move(points), columns, cloud, &why) ||
+      !BuildLeaflet(cloud, parameters, leaflet, &why, progress))
+  {
+    return Fail(error, "Cannot build a leaflet: " + why + ".");
+  }
+  leaflet.Shape = shape;
+  return true;
+}
+}

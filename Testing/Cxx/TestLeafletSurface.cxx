@@ -1,14 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Leaflet spline surface and mesh core: exact refinement, annulus accuracy, segments,
-// normals, fibre axes, quality and input validation.
+// normals, fibre axes, quality and input validation; the whole leaflet step from raw points
+// (BuildLeafletFromPoints: the column count read from the order, the same leaflet as with the
+// count given, refusals as sentences).
 #include "AnalyticValve.h"
+#include "LeafletBuilder.h"
 #include "LeafletMesh.h"
 #include "LeafletSurface.h"
 #include "MeshQuality.h"
 #include "TestHarness.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
+#include <iostream>
 #include <string>
+#include <vector>
 
 using namespace mitral;
 using mitraltest::AnalyticValve;
@@ -230,6 +237,76 @@ void TestBadClouds()
 }
 }
 
+void TestBuildFromPoints(int columns, int rows)
+{
+  const AnalyticValve valve;
+  std::vector<Point3> points = valve.Cloud(columns, rows);
+  // A rigid motion of the cloud: the order, and so the inferred shape, does not change.
+  const Eigen::Matrix3d turn =
+    Eigen::AngleAxisd(1.1, Point3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  for (Point3& p : points)
+  {
+    p = turn * p + Point3(-20.0, 45.0, 7.0);
+  }
+  LeafletParameters parameters;
+  parameters.CircumferentialResolution = 2 * columns;
+  parameters.RadialResolution = rows + 2;
+  Leaflet inferred;
+  std::string error;
+  std::vector<double> progress;
+  CHECK(BuildLeafletFromPoints(
+    points, 0, parameters, inferred, &error, [&](double f) { progress.push_back(f); }));
+  CHECK(inferred.Shape.Columns == columns && inferred.Shape.Rows == rows);
+  CHECK(inferred.Shape.JumpRatio >= ClearJumpRatio);
+  CHECK(!progress.empty() && progress.back() <= 1.0);
+  for (std::size_t k = 1; k < progress.size(); ++k)
+  {
+    CHECK(progress[k] >= progress[k - 1]);
+  }
+  // The same leaflet, bit for bit, as the count given, and as the steps taken one by one.
+  Leaflet given;
+  CHECK(BuildLeafletFromPoints(points, columns, parameters, given, &error));
+  CHECK(given.Shape.Columns == 0);
+  PointCloud cloud;
+  Leaflet stepwise;
+  CHECK(MakePointCloud(points, columns, cloud, &error));
+  CHECK(BuildLeaflet(cloud, parameters, stepwise, &error));
+  for (const Leaflet* other : { &given, &stepwise })
+  {
+    CHECK(other->Mesh.Grid.Nodes == inferred.Mesh.Grid.Nodes);
+    CHECK(other->Mesh.Connectivity == inferred.Mesh.Connectivity);
+    CHECK(other->Mesh.Segments == inferred.Mesh.Segments);
+    CHECK(other->TraceResidual == inferred.TraceResidual);
+  }
+  CHECK(inferred.Mesh.Grid.Nodes.size() ==
+        static_cast<std::size_t>(parameters.CircumferentialResolution) *
+          static_cast<std::size_t>(parameters.RadialResolution));
+  // The spline interpolates the traced points; the mesh's flat elements stay within a fraction
+  // of a millimetre of them.
+  CHECK(inferred.TraceResidual >= 0.0 && inferred.TraceResidual < 0.5);
+  std::cout << "BuildLeafletFromPoints " << columns << " x " << rows << ": inferred, jump ratio "
+            << inferred.Shape.JumpRatio << ", trace residual " << inferred.TraceResidual << " mm\n";
+}
+
+void TestBuildFromPointsRefusals()
+{
+  const AnalyticValve valve;
+  Leaflet leaflet;
+  std::string error;
+  std::vector<Point3> points = valve.Cloud(36, 10);
+  points.resize(37);
+  CHECK(!BuildLeafletFromPoints(points, 0, LeafletParameters(), leaflet, &error));
+  CHECK(error.find("Cannot build a leaflet with CircumferentialPoints = 0 (Auto): the cloud has "
+                   "37 points") == 0);
+  CHECK(!BuildLeafletFromPoints(valve.Cloud(36, 10), 5, LeafletParameters(), leaflet, &error));
+  CHECK(error.find("Cannot build a leaflet: CircumferentialPoints is 5") == 0);
+  LeafletParameters coarse;
+  coarse.CircumferentialResolution = 2;
+  CHECK(!BuildLeafletFromPoints(valve.Cloud(36, 10), 0, coarse, leaflet, &error));
+  CHECK(error == "Cannot build a leaflet: CircumferentialResolution (2) must be at least 3 and "
+                 "RadialResolution (15) at least 2.");
+}
+
 int main()
 {
   TestExactRefinement(36, 10, 4, 2);
@@ -242,5 +319,8 @@ int main()
   TestNormalsAndFibres(ElementShape::Quad);
   TestQuality();
   TestBadClouds();
+  TestBuildFromPoints(36, 10);
+  TestBuildFromPoints(24, 6);
+  TestBuildFromPointsRefusals();
   return mitraltest::Finish("TestLeafletSurface");
 }
