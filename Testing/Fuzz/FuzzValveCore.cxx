@@ -446,22 +446,13 @@ std::vector<Point3> ReadCloud(ByteReader& in, const Header& h, int& columns)
   return points;
 }
 
-/// Cloud -> surface -> mesh as vtkPointCloudToLeaflet runs it; false where a step refused.
+/// Cloud -> surface -> mesh as vtkPointCloudToLeaflet runs it (BuildLeafletFromPoints, the
+/// column count read from the order when it is 0); false where a step refused.
 bool MakeMesh(const std::vector<Point3>& points,
               int columns,
               const Header& h,
               mitral::LeafletMesh& mesh)
 {
-  mitral::PointCloud cloud;
-  std::string error;
-  if (!mitral::MakePointCloud(points, columns, cloud, &error))
-  {
-    Require(!error.empty(), "MakePointCloud failed without a message");
-    return false;
-  }
-  Require(cloud.Columns == columns &&
-            static_cast<std::size_t>(cloud.Columns) * cloud.Rows == points.size(),
-          "MakePointCloud shaped the cloud wrongly");
   double lastProgress = 0.0;
   auto progress = [&](double fraction)
   {
@@ -475,11 +466,17 @@ bool MakeMesh(const std::vector<Point3>& points,
     (h.FlagsA & QuadElements) ? mitral::ElementShape::Quad : mitral::ElementShape::Triangle;
   parameters.AnteriorArc = h.AnteriorArc;
   mitral::Leaflet leaflet;
-  if (!mitral::BuildLeaflet(cloud, parameters, leaflet, &error, progress))
+  std::string error;
+  if (!mitral::BuildLeafletFromPoints(points, columns, parameters, leaflet, &error, progress))
   {
-    Require(!error.empty(), "BuildLeaflet failed without a message");
+    Require(!error.empty(), "BuildLeafletFromPoints failed without a message");
     return false;
   }
+  const mitral::CloudShape& shape = leaflet.Shape;
+  Require(columns == 0 ? shape.Columns >= 8 && shape.Rows >= 4 &&
+                           static_cast<std::size_t>(shape.Columns) * shape.Rows == points.size()
+                       : shape.Columns == 0,
+          "BuildLeafletFromPoints reported the cloud's shape wrongly");
   const mitral::LeafletGrid& grid = leaflet.Mesh.Grid;
   Require(grid.Columns == h.Circumferential && grid.Rows == h.Radial &&
             grid.Nodes.size() == static_cast<std::size_t>(h.Circumferential) * h.Radial,
@@ -499,18 +496,8 @@ bool MakeMesh(const std::vector<Point3>& points,
     Require(id >= 0 && id < static_cast<int>(mesh.Grid.Nodes.size()),
             "BuildLeafletMesh: node id out of range");
   }
-  mitral::MeasureLeaflet(mesh);
-  mitral::QualitySummary quality;
-  const int n = mesh.NodesPerElement;
-  for (std::size_t e = 0; e < elements; ++e)
-  {
-    Point3 corners[4];
-    for (int k = 0; k < n; ++k)
-    {
-      corners[k] = mesh.Grid.Nodes[static_cast<std::size_t>(mesh.Connectivity[e * n + k])];
-    }
-    quality.Add(corners, n);
-  }
+  Require(leaflet.Quality.Elements == static_cast<long>(elements),
+          "BuildLeaflet: the quality summary does not cover every element");
   return true;
 }
 
