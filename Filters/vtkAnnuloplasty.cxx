@@ -7,7 +7,6 @@
 #include "MitralParallel.h"
 
 #include "vtkCellArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -19,7 +18,7 @@
 #include "vtkTubeFilter.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <algorithm>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkAnnuloplasty);
@@ -170,19 +169,16 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
 
   // Output 0: the valve as it came, with the annulus motion.
   output->ShallowCopy(input);
-  vtkNew<vtkDoubleArray> displacement;
-  displacement->SetName("AnnulusDisplacement");
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(input->GetNumberOfPoints());
-  displacement->Fill(0.0);
+  std::vector<Point3> displacement(static_cast<std::size_t>(input->GetNumberOfPoints()),
+                                   Point3::Zero());
   for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
   {
     if (ring.Mapped.Covered[k])
     {
-      displacement->SetTypedTuple(valve.AnnulusNodes[k], ring.Mapped.Displacement[k].data());
+      displacement[static_cast<std::size_t>(valve.AnnulusNodes[k])] = ring.Mapped.Displacement[k];
     }
   }
-  output->GetPointData()->AddArray(displacement);
+  output->GetPointData()->AddArray(mitral::NewVectorArray("AnnulusDisplacement", displacement));
   for (const std::string& warning : ring.Warnings)
   {
     vtkWarningMacro(<< warning);

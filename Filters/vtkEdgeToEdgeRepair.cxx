@@ -7,7 +7,6 @@
 
 #include "vtkCellData.h"
 #include "vtkCellType.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -161,17 +160,9 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
   {
     posteriorOut->SetValue(id, 1);
   }
-  vtkNew<vtkDoubleArray> motion;
-  motion->SetName("StitchDisplacement");
-  motion->SetNumberOfComponents(3);
-  motion->SetNumberOfTuples(total);
-  for (vtkIdType p = 0; p < total; ++p)
-  {
-    motion->SetTuple(p, stitched.Displacement[static_cast<std::size_t>(p)].data());
-  }
   outPD->AddArray(anteriorOut);
   outPD->AddArray(posteriorOut);
-  outPD->AddArray(motion);
+  outPD->AddArray(mitral::NewVectorArray("StitchDisplacement", stitched.Displacement));
 
   // Cells: the leaflet faces (split ones as triangles), then the other elements unchanged.
   vtkCellData* outCD = output->GetCellData();
