@@ -22,6 +22,8 @@ add_library(MitralKitCore STATIC
   ValveMeasures.cxx
   ClosureMeasures.cxx
   ClosureSolver.cxx
+  MembraneMaterial.cxx MembraneElements.cxx BendingHinges.cxx ChordaeCables.cxx LeafletContact.cxx
+  ClosureValidation.cxx
   SystolicChordLength.cxx
   FrdResults.cxx)
 add_library(MitralKit::Core ALIAS MitralKitCore)

@@ -12,6 +12,8 @@ set(core_tests
   TestClosureMeasures
   TestModelPacking
   TestClosureSolver
+  TestMembraneMaterial
+  TestClosureElements
   TestEdgeToEdgeStitch
   TestSystolicChordLength
   TestAnnuloplastyRing)

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file LeafletContact.h
+ * @brief Penalty contact of the leaflets: every leaflet node against every
+ * membrane triangle, both ways and within a leaflet (folds), keeping
+ * mid-surfaces one thickness h apart. The closest point of a triangle, the
+ * candidate pairs from a uniform grid of cell 2 h (a Verlet list, rebuilt when
+ * a node has moved h / 2), the mesh neighbourhood a node never meets, and the
+ * contact forces and their stiffness bounds (ClosureSolver.h has the rule).
+ */
+#ifndef MitralKit_LeafletContact_h
+#define MitralKit_LeafletContact_h
+
+#include "MembraneElements.h"
+#include "NodalAssembly.h"
+
+#include <vector>
+
+namespace mitral::closure
+{
+/// Closest point of the triangle (a, b, c) to @p p by its Voronoi regions:
+/// barycentric weights
+/// @p w, and whether it lies inside the triangle (not on an edge or a corner).
+bool ClosestPointOnTriangle(const Point3& p,
+                            const Point3& a,
+                            const Point3& b,
+                            const Point3& c,
+                            double w[3]);
+
+/// A candidate contact: a node and a membrane triangle, and the side of the
+/// triangle the node was on when they first came within 2 h (+1 along its
+/// normal, −1 against).
+struct ContactPair
+{
+  int Node;
+  int Triangle;
+  int Side;
+};
+
+class LeafletContact
+{
+public:
+  /// The leaflet nodes and mesh neighbours of @p membranes (@p nodeCount
+  /// nodes), thickness h and penalty modulus k_c (MPa / mm).
+  void Setup(int nodeCount,
+             const std::vector<Membrane>& membranes,
+             double thickness,
+             double modulus);
+
+  /// The neighbourhoods a node never meets, from the positions @p x after the
+  /// prescribed motions: nodes @p x brings together count as one, and a node is
+  /// kept from every node two mesh edges or fewer away and from every node
+  /// within 2 h of it.
+  void SetupExclusion(const std::vector<Point3>& x);
+
+  /// Rebuilds the candidate pairs at @p x (keeping the side of the pairs
+  /// already known).
+  void BuildPairs(const std::vector<Membrane>& membranes, const std::vector<Point3>& x);
+  /// Builds the pairs when there are none yet or a node has moved h / 2 since
+  /// they were built.
+  void UpdatePairs(const std::vector<Membrane>& membranes, const std::vector<Point3>& x);
+  /// The largest squared distance a leaflet node has moved since the pairs were
+  /// built.
+  double LargestMoveSquared(const std::vector<Point3>& x) const;
+  bool HasPairs() const { return this->PairsValid; }
+  void Invalidate() { this->PairsValid = false; }
+
+  /// Adds the contact forces at @p x (and their stiffness bounds when @p forces
+  /// asks), each node's penalty k_c × @p nodeArea; @p normals are the
+  /// membranes' current unit normals.
+  /// @p contactForce (may be null) receives them too. A pair more than h / 2
+  /// past the mid-surface over the face turns its side.
+  void AddForces(const std::vector<Membrane>& membranes,
+                 const std::vector<Point3>& normals,
+                 const std::vector<double>& nodeArea,
+                 const std::vector<Point3>& x,
+                 NodalForces& forces,
+                 std::vector<Point3>* contactForce);
+
+  const std::vector<int>& Nodes() const { return this->ContactNodes; }
+
+private:
+  double Thickness = 0.0;
+  double Modulus = 0.0;            ///< k_c (MPa / mm)
+  std::vector<int> ContactNodes;   ///< leaflet nodes
+  std::vector<int> NeighbourStart; ///< CSR mesh neighbours of every node
+  std::vector<int> Neighbours;
+  std::vector<Point3> Exclusion;  ///< positions after step 0
+  std::vector<int> Joined;        ///< per node: the lowest id at its position after step 0
+  std::vector<int> RingStart;     ///< CSR: per node, the nodes two mesh edges or fewer away
+  std::vector<int> Ring;          ///< (joined where step 0 made nodes coincide), ascending
+  std::vector<ContactPair> Pairs; ///< sorted by PairKey
+  std::vector<Point3> BuildPositions;
+  bool PairsValid = false;
+};
+} // namespace mitral::closure
+
+#endif

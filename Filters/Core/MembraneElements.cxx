@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Constant-strain membrane elements: reference fibre frames, forces, bounds and
+// results.
+#include "MembraneElements.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mitral::closure
+{
+std::vector<Membrane> BuildMembranes(const FEModel& m,
+                                     const std::vector<char>& held,
+                                     const std::vector<Point3>& target,
+                                     double thickness,
+                                     std::vector<double>& nodeArea,
+                                     int& collapsed,
+                                     std::vector<std::string>& warnings)
+{
+  std::vector<Membrane> membranes;
+  std::vector<char> posterior(m.GetNumberOfElements(), 0);
+  if (const std::vector<int>* set = FEModel::FindSet(m.ElementSets, "POSTERIOR"))
+  {
+    for (int e : *set)
+    {
+      posterior[e] = 1;
+    }
+  }
+  const double h = thickness;
+  int withoutFibre = 0;
+  // Two corners that the prescribed motions bring onto one point (a sutured
+  // pair in one element, e.g. at the apex of a resection) collapse the
+  // triangle: it carries nothing.
+  auto joined = [&](int i, int j)
+  {
+    return held[i] && held[j] &&
+           (target[i] - target[j]).norm() <= 1e-6 * (m.Nodes[i] - m.Nodes[j]).norm();
+  };
+  for (int e = 0; e < m.GetNumberOfElements(); ++e)
+  {
+    if (!IsLeafletKind(m.Kinds[e]))
+    {
+      continue;
+    }
+    const int* c = &m.Connectivity[m.Offsets[e]];
+    const bool quad = m.Kinds[e] == ElementKind::Quad;
+    bool fibreMissing = false;
+    for (int part = 0; part < (quad ? 2 : 1); ++part)
+    {
+      Membrane mem;
+      mem.Node[0] = c[0];
+      mem.Node[1] = c[1 + part];
+      mem.Node[2] = c[2 + part];
+      if (joined(mem.Node[0], mem.Node[1]) || joined(mem.Node[1], mem.Node[2]) ||
+          joined(mem.Node[2], mem.Node[0]))
+      {
+        ++collapsed;
+        continue;
+      }
+      const Point3& p0 = m.Nodes[mem.Node[0]];
+      const Point3 d1 = m.Nodes[mem.Node[1]] - p0, d2 = m.Nodes[mem.Node[2]] - p0;
+      const Point3 normal = d1.cross(d2).normalized();
+      Point3 a1 = Point3::Zero();
+      if (static_cast<int>(m.FiberDirection.size()) > e)
+      {
+        const Point3& f = m.FiberDirection[e];
+        a1 = f - f.dot(normal) * normal;
+        if (!Finite(a1) || a1.norm() <= 1e-6 * std::max(f.norm(), 1e-300))
+        {
+          a1.setZero();
+        }
+      }
+      if (a1.squaredNorm() == 0.0)
+      {
+        fibreMissing = true;
+        a1 = d1;
+      }
+      a1.normalize();
+      Point3 a2 = Point3::Zero();
+      if (static_cast<int>(m.CrossFiberDirection.size()) > e)
+      {
+        const Point3& f = m.CrossFiberDirection[e];
+        a2 = f - f.dot(normal) * normal - f.dot(a1) * a1;
+        if (!Finite(a2) || a2.norm() <= 1e-6 * std::max(f.norm(), 1e-300))
+        {
+          a2.setZero();
+        }
+      }
+      if (a2.squaredNorm() == 0.0)
+      {
+        a2 = normal.cross(a1);
+      }
+      a2.normalize();
+      const double p1x = d1.dot(a1), p1y = d1.dot(a2), p2x = d2.dot(a1), p2y = d2.dot(a2);
+      const double det = p1x * p2y - p2x * p1y;
+      mem.Inv[0] = p2y / det;
+      mem.Inv[1] = -p2x / det;
+      mem.Inv[2] = -p1y / det;
+      mem.Inv[3] = p1x / det;
+      mem.Area = 0.5 * std::fabs(det);
+      mem.Volume = h * mem.Area;
+      const double g1 = std::hypot(mem.Inv[0], mem.Inv[1]);
+      const double g2 = std::hypot(mem.Inv[2], mem.Inv[3]);
+      const double g0 = std::hypot(mem.Inv[0] + mem.Inv[2], mem.Inv[1] + mem.Inv[3]);
+      const double sum = g0 + g1 + g2;
+      mem.Weight[0] = mem.Volume * g0 * sum;
+      mem.Weight[1] = mem.Volume * g1 * sum;
+      mem.Weight[2] = mem.Volume * g2 * sum;
+      mem.LawIndex = posterior[e] ? 1 : 0;
+      mem.Wrinkle[0] = mem.Wrinkle[1] = 0.0;
+      mem.Element = e;
+      for (int k = 0; k < 3; ++k)
+      {
+        nodeArea[mem.Node[k]] += mem.Area / 3.0;
+      }
+      membranes.push_back(mem);
+    }
+    withoutFibre += fibreMissing ? 1 : 0;
+  }
+  if (withoutFibre > 0)
+  {
+    warnings.push_back(std::to_string(withoutFibre) +
+                       " leaflet elements have no fibre direction: their first edge is used");
+  }
+  return membranes;
+}
+
+void AddMembraneForces(std::vector<Membrane>& membranes,
+                       const std::vector<Law>& laws,
+                       bool fung,
+                       double wrinkle,
+                       double pressure,
+                       const std::vector<Point3>& x,
+                       NodalForces& forces,
+                       std::vector<Point3>& normals)
+{
+  const bool bounds = forces.Bounds;
+  MembraneResponse r;
+  for (std::size_t t = 0; t < membranes.size(); ++t)
+  {
+    Membrane& mem = membranes[t];
+    const Point3& x0 = x[mem.Node[0]];
+    const Point3 d1 = x[mem.Node[1]] - x0;
+    const Point3 d2 = x[mem.Node[2]] - x0;
+    const Point3 f0 = d1 * mem.Inv[0] + d2 * mem.Inv[2];
+    const Point3 f1 = d1 * mem.Inv[1] + d2 * mem.Inv[3];
+    Respond(laws[mem.LawIndex],
+            fung,
+            wrinkle,
+            f0.squaredNorm(),
+            f1.squaredNorm(),
+            f0.dot(f1),
+            mem.Wrinkle,
+            r);
+    const Point3 p0 = f0 * r.S11 + f1 * r.S12;
+    const Point3 p1 = f0 * r.S12 + f1 * r.S22;
+    const Point3 area2 = d1.cross(d2); // twice the area vector, ventricular normal
+    const Point3 load = area2 * (-pressure / 6.0);
+    const Point3 g1 = (p0 * mem.Inv[0] + p1 * mem.Inv[1]) * mem.Volume;
+    const Point3 g2 = (p0 * mem.Inv[2] + p1 * mem.Inv[3]) * mem.Volume;
+    forces.R[mem.Node[0]] += g1 + g2 + load;
+    forces.R[mem.Node[1]] += load - g1;
+    forces.R[mem.Node[2]] += load - g2;
+    const double twiceArea = area2.norm();
+    const Point3 normal = twiceArea > 0.0 ? Point3(area2 / twiceArea) : Point3::UnitZ();
+    normals[t] = normal;
+    if (bounds)
+    {
+      const double material = r.TangentNorm * (r.C11 + r.C22);
+      // ‖S‖ (bounded by its absolute entries), and the follower load's p ×
+      // perimeter / 6 (about 0.6 p √(2 A) for a fair triangle).
+      const double geometric = std::fabs(r.S11) + std::fabs(r.S22) + 2.0 * std::fabs(r.S12);
+      const double follower = 0.6 * pressure * std::sqrt(twiceArea);
+      // Wrinkled or slack: the law's tangent at the relaxed strain plus the
+      // wrinkles' own.
+      const double inPlane = material + r.CompressionNorm * (r.C11 + r.C22);
+      for (int k = 0; k < 3; ++k)
+      {
+        Sym3& b = forces.Bound[mem.Node[k]];
+        b.AddProjected(mem.Weight[k] * inPlane, normal, true);
+        b.AddIsotropic(mem.Weight[k] * geometric + follower);
+      }
+    }
+  }
+}
+
+void MembraneResults(const std::vector<Membrane>& membranes,
+                     const std::vector<Law>& laws,
+                     bool fung,
+                     double wrinkle,
+                     const std::vector<Point3>& x,
+                     int elements,
+                     std::vector<double>& stress,
+                     std::vector<double>& strain)
+{
+  stress.assign(elements, 0.0);
+  strain.assign(elements, 0.0);
+  std::vector<double> area(elements, 0.0);
+  MembraneResponse r;
+  for (const Membrane& mem : membranes)
+  {
+    const Point3& x0 = x[mem.Node[0]];
+    const Point3 d1 = x[mem.Node[1]] - x0;
+    const Point3 d2 = x[mem.Node[2]] - x0;
+    const Point3 f0 = d1 * mem.Inv[0] + d2 * mem.Inv[2];
+    const Point3 f1 = d1 * mem.Inv[1] + d2 * mem.Inv[3];
+    double cache[2] = { mem.Wrinkle[0], mem.Wrinkle[1] };
+    Respond(
+      laws[mem.LawIndex], fung, wrinkle, f0.squaredNorm(), f1.squaredNorm(), f0.dot(f1), cache, r);
+    double principalStress = 0.0, principalStrain = 0.0;
+    PrincipalValues(r, principalStress, principalStrain);
+    stress[mem.Element] += mem.Area * principalStress;
+    strain[mem.Element] += mem.Area * principalStrain;
+    area[mem.Element] += mem.Area;
+  }
+  for (int e = 0; e < elements; ++e)
+  {
+    if (area[e] > 0.0)
+    {
+      stress[e] /= area[e];
+      strain[e] /= area[e];
+    }
+  }
+}
+} // namespace mitral::closure

@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The closure solver's element units on their own: the closest point of a triangle in each of
+// its Voronoi regions, the hinge's dihedral angle and fast atan2, a cable's tension, a
+// membrane's forces (in equilibrium; the follower pressure −p n A / 3 per corner; the uniaxial
+// Fung force of a stretched square), and contact pushing two close sheets apart.
+#include "TestHarness.h"
+
+#include "BendingHinges.h"
+#include "ChordaeCables.h"
+#include "DeckOptions.h"
+#include "Geometry.h"
+#include "LeafletContact.h"
+#include "MembraneElements.h"
+
+#include <cmath>
+#include <random>
+
+using mitral::Point3;
+using namespace mitral::closure;
+
+namespace
+{
+void TestClosestPoint()
+{
+  const Point3 a(0, 0, 0), b(4, 0, 0), c(0, 3, 0);
+  struct Case
+  {
+    Point3 P;
+    bool Face;
+    double W[3];
+  };
+  const Case cases[] = {
+    { Point3(1, 1, 2), true, { 1.0 - 0.25 - 1.0 / 3.0, 0.25, 1.0 / 3.0 } }, // over the face
+    { Point3(-1, -1, 1), false, { 1, 0, 0 } },                              // corner a
+    { Point3(6, -1, 0), false, { 0, 1, 0 } },                               // corner b
+    { Point3(-1, 5, -1), false, { 0, 0, 1 } },                              // corner c
+    { Point3(2, -2, 1), false, { 0.5, 0.5, 0 } },                           // edge ab
+    { Point3(-2, 1.5, 0), false, { 0.5, 0, 0.5 } },                         // edge ac
+  };
+  for (const Case& k : cases)
+  {
+    double w[3];
+    const bool face = ClosestPointOnTriangle(k.P, a, b, c, w);
+    CHECK(face == k.Face);
+    for (int v = 0; v < 3; ++v)
+    {
+      CHECK_NEAR(w[v], k.W[v], 1e-12);
+    }
+  }
+  // Edge bc, and random points against the distance of Geometry.h.
+  double w[3];
+  CHECK(!ClosestPointOnTriangle(Point3(4, 3, 0), a, b, c, w));
+  CHECK_NEAR(w[0], 0.0, 1e-12);
+  CHECK_NEAR(w[1] + w[2], 1.0, 1e-12);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-3.0, 6.0);
+  for (int k = 0; k < 2000; ++k)
+  {
+    const Point3 p(u(random), u(random), u(random) - 1.5);
+    ClosestPointOnTriangle(p, a, b, c, w);
+    const Point3 closest = w[0] * a + w[1] * b + w[2] * c;
+    CHECK(w[0] >= -1e-12 && w[1] >= -1e-12 && w[2] >= -1e-12);
+    CHECK_NEAR((p - closest).norm(), mitral::PointTriangleDistance(p, a, b, c), 1e-9);
+  }
+}
+
+void TestHingeAngle()
+{
+  double worst = 0.0;
+  for (int k = -1000; k <= 1000; ++k)
+  {
+    const double angle = 3.14159 * k / 1000.0;
+    for (double r : { 1e-3, 1.0, 50.0 })
+    {
+      worst = std::max(worst,
+                       std::fabs(FastAtan2(r * std::sin(angle), r * std::cos(angle)) -
+                                 std::atan2(std::sin(angle), std::cos(angle))));
+    }
+  }
+  std::cout << "FastAtan2: largest error " << worst << " rad\n";
+  CHECK(worst < 2e-5);
+  CHECK(FastAtan2(0.0, 0.0) == 0.0);
+  // The edge a→b along x, c in the first triangle at +y, d in the second.
+  const Point3 a(0, 0, 0), b(1, 0, 0), c(0.5, 1, 0);
+  CHECK_NEAR(DihedralAngle(a, b, c, Point3(0.5, -1, 0)), 0.0, 1e-12); // flat
+  const double right = DihedralAngle(a, b, c, Point3(0.5, 0, 1));
+  const double left = DihedralAngle(a, b, c, Point3(0.5, 0, -1));
+  CHECK_NEAR(std::fabs(right), 0.5 * mitral::Pi, 2e-5);
+  CHECK_NEAR(right, -left, 1e-12);
+}
+
+void TestCable()
+{
+  Cable cable{ { 0, 1 }, 10.0, 2.0, 0 };
+  std::vector<Point3> x = { Point3(0, 0, 0), Point3(0, 0, 11) };
+  CHECK_NEAR(CableTension(cable, x), 2.0 * 1.0 / 10.0, 1e-15);
+  NodalForces forces;
+  forces.R.assign(2, Point3::Zero());
+  forces.Bound.assign(2, Sym3());
+  AddCableForces({ cable }, x, forces);
+  CHECK_NEAR(forces.R[0].z(), 0.2, 1e-15); // pulls the ends together
+  CHECK_NEAR(forces.R[1].z(), -0.2, 1e-15);
+  x[1] = Point3(0, 0, 9); // slack
+  CHECK(CableTension(cable, x) == 0.0);
+  // A chain's inner nodes on the line between its ends.
+  Chain chain;
+  chain.A = 0;
+  chain.B = 1;
+  chain.Interior = { 2 };
+  chain.Fraction = { 0.25 };
+  x = { Point3(0, 0, 0), Point3(4, 0, 0), Point3(9, 9, 9) };
+  PlaceChainInteriors({ chain }, x);
+  CHECK_NEAR((x[2] - Point3(1, 0, 0)).norm(), 0.0, 1e-15);
+}
+
+/// One square of two membranes, 10 mm, fibres along x.
+mitral::FEModel Square()
+{
+  mitral::FEModel m;
+  m.Nodes = { Point3(0, 0, 0), Point3(10, 0, 0), Point3(10, 10, 0), Point3(0, 10, 0) };
+  m.Kinds = { mitral::ElementKind::Quad };
+  m.Offsets = { 0, 4 };
+  m.Connectivity = { 0, 1, 2, 3 };
+  m.FiberDirection = { Point3(1, 0, 0) };
+  m.CrossFiberDirection = { Point3(0, 1, 0) };
+  return m;
+}
+
+void TestMembraneForces()
+{
+  const mitral::FEModel m = Square();
+  const mitral::DeckOptions deck;
+  const double h = deck.LeafletThickness;
+  std::vector<double> area(4, 0.0);
+  int collapsed = 0;
+  std::vector<std::string> warnings;
+  std::vector<Membrane> membranes =
+    BuildMembranes(m, std::vector<char>(4, 0), m.Nodes, h, area, collapsed, warnings);
+  CHECK(membranes.size() == 2);
+  CHECK(collapsed == 0 && warnings.empty());
+  CHECK_NEAR(area[0] + area[1] + area[2] + area[3], 100.0, 1e-12);
+  const std::vector<Law> laws = { MembraneLaw(deck.AnteriorFung, deck.FungShearFraction, true) };
+  // Stretched 5 % along the fibres, held at its width: S11 = C e^Q A1 E11, the nodal force at
+  // the stretched edge h · 10 mm · F11 S11 (F11 = 1.05).
+  std::vector<Point3> x = m.Nodes;
+  x[1].x() = x[2].x() = 10.5;
+  NodalForces forces;
+  forces.R.assign(4, Point3::Zero());
+  forces.Bound.assign(4, Sym3());
+  forces.Bounds = true;
+  std::vector<Point3> normals(2, Point3::Zero());
+  AddMembraneForces(membranes, laws, true, 0.05, 0.0, x, forces, normals);
+  const Law& l = laws[0];
+  const double e11 = 0.5 * (1.05 * 1.05 - 1.0);
+  const double s11 = l.C * std::exp(l.A1 * e11 * e11) * l.A1 * e11;
+  Point3 total = Point3::Zero();
+  for (const Point3& f : forces.R)
+  {
+    total += f;
+  }
+  CHECK_NEAR(total.norm(), 0.0, 1e-12);
+  CHECK_NEAR(forces.R[1].x() + forces.R[2].x(), -h * 10.0 * 1.05 * s11, 1e-9);
+  for (const Sym3& b : forces.Bound)
+  {
+    CHECK(b.m[0] > 0.0 && b.m[1] > 0.0);
+  }
+  CHECK_NEAR(normals[0].z(), 1.0, 1e-12);
+  // The follower pressure on the flat, unstretched square: −p n A in all.
+  forces.R.assign(4, Point3::Zero());
+  AddMembraneForces(membranes, laws, true, 0.05, 0.016, m.Nodes, forces, normals);
+  total.setZero();
+  for (const Point3& f : forces.R)
+  {
+    total += f;
+  }
+  CHECK_NEAR(total.z(), -0.016 * 100.0, 1e-12);
+  CHECK_NEAR(total.x(), 0.0, 1e-12);
+  // Per element stress and strain.
+  std::vector<double> stress, strain;
+  MembraneResults(membranes, laws, true, 0.05, x, 1, stress, strain);
+  CHECK_NEAR(strain[0], e11, 1e-12);
+  CHECK_NEAR(stress[0], 1.05 * 1.05 * s11, 1e-9);
+}
+
+/// Two parallel squares 0.3 h apart: contact pushes the upper one up and the lower one down.
+void TestContactForces()
+{
+  const double h = 0.5;
+  mitral::FEModel m = Square();
+  const int below = 4;
+  for (int k = 0; k < 4; ++k)
+  {
+    m.Nodes.push_back(m.Nodes[k] + Point3(0, 0, -0.3 * h));
+  }
+  m.Kinds.push_back(mitral::ElementKind::Quad);
+  m.Offsets.push_back(8);
+  for (int k = 0; k < 4; ++k)
+  {
+    m.Connectivity.push_back(below + k);
+  }
+  m.FiberDirection.push_back(Point3(1, 0, 0));
+  m.CrossFiberDirection.push_back(Point3(0, 1, 0));
+  // A finer upper sheet would do too; here every node of one sheet meets the other's faces.
+  std::vector<double> area(8, 0.0);
+  int collapsed = 0;
+  std::vector<std::string> warnings;
+  const std::vector<Membrane> membranes =
+    BuildMembranes(m, std::vector<char>(8, 0), m.Nodes, h, area, collapsed, warnings);
+  CHECK(membranes.size() == 4);
+  LeafletContact contact;
+  contact.Setup(8, membranes, h, 1.0);
+  CHECK(contact.Nodes().size() == 8);
+  // Exclusion from the positions 20 mm apart (no node within 2 h of another sheet's).
+  std::vector<Point3> apart = m.Nodes;
+  for (int k = below; k < 8; ++k)
+  {
+    apart[k].z() -= 20.0;
+  }
+  contact.SetupExclusion(apart);
+  contact.BuildPairs(membranes, m.Nodes);
+  CHECK(contact.HasPairs());
+  NodalForces forces;
+  forces.R.assign(8, Point3::Zero());
+  forces.Bound.assign(8, Sym3());
+  std::vector<Point3> normals(4, Point3(0, 0, 1));
+  std::vector<Point3> reported(8, Point3::Zero());
+  contact.AddForces(membranes, normals, area, m.Nodes, forces, &reported);
+  Point3 total = Point3::Zero(), up = Point3::Zero();
+  for (int k = 0; k < 8; ++k)
+  {
+    total += forces.R[k];
+    up += k < below ? forces.R[k] : Point3::Zero();
+    CHECK_NEAR((reported[k] - forces.R[k]).norm(), 0.0, 1e-15);
+  }
+  CHECK_NEAR(total.norm(), 0.0, 1e-12); // action and reaction
+  CHECK(up.z() > 0.0);
+  // Each corner node pushes with k_c a_i (h − g) over the other sheet's face and is pushed
+  // back as much: the upper sheet's share of it is at least the node penalties.
+  CHECK(up.z() >= 1.0 * 100.0 * 0.7 * h - 1e-9);
+  CHECK(contact.LargestMoveSquared(m.Nodes) == 0.0);
+}
+}
+
+int main()
+{
+  TestClosestPoint();
+  TestHingeAngle();
+  TestCable();
+  TestMembraneForces();
+  TestContactForces();
+  return mitraltest::Finish("TestClosureElements");
+}
