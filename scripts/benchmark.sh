@@ -2,7 +2,8 @@
 # MitralKit benchmarks: time per filter, output cells, time per million cells, writer MB/s and
 # peak memory for leaflets of about 3.4 k, 54 k, 0.9 M and 3.7 M triangles (each with chordae, a
 # P2 resection and a deck), the meshio peer writing the same meshes, and the interactive
-# figures (a widget move, the whole default chain). Usage: scripts/benchmark.sh [MAX_SIZE]
+# figures (a widget move, the whole default chain), and ValveClosure's solve at the default
+# resolution and refinements up to 54 k triangles (time per node). Usage: scripts/benchmark.sh [MAX_SIZE]
 # where MAX_SIZE (1-4) limits the workloads (default 4: all). Builds first (scripts/setup.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,6 +21,11 @@ echo
 echo "| step | median |"
 echo "|---|---|"
 "$bench" "$cloud" interactive 51 | sed 's/^| /| /'
+echo
+echo "ValveClosure at its defaults (chordae, 20 load steps to 120 mmHg) on the normal sample:"
+echo
+closure_triangles=3360; [ "$max" -ge 2 ] && closure_triangles=54000
+"$bench" "$cloud" closure "$closure_triangles"
 summary=()
 sizes=("120 15" "480 60" "1920 240" "3840 480")
 for k in $(seq 0 $((max - 1))); do

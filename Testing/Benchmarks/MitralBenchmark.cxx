@@ -3,14 +3,19 @@
 //
 //   MitralBenchmark CLOUD.csv AROUND DOWN OUT_DIR [REPEATS]
 //   MitralBenchmark CLOUD.csv interactive [REPEATS]
+//   MitralBenchmark CLOUD.csv closure [MAX_TRIANGLES] [REPEATS]
 //
 // Rows: step, output cells, median seconds, seconds per million output cells, MB/s (writer);
 // the last line is the process's peak resident memory and the size of the final mesh, so that a
-// driver running one size per process can compare them (scripts/benchmark.sh).
+// driver running one size per process can compare them (scripts/benchmark.sh). The closure
+// mode closes the valve (leaflet, chordae, ValveClosure at its defaults) at the default
+// resolution and at refinements up to MAX_TRIANGLES (default 54 000) and prints, per size,
+// nodes, triangles, iterations, the solve's time, its time per node and per node-iteration.
 #include "vtkAbaqusWriter.h"
 #include "vtkChordaeGenerator.h"
 #include "vtkPointCloudToLeaflet.h"
 #include "vtkResectionClip.h"
+#include "vtkValveClosure.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -18,6 +23,8 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
@@ -27,6 +34,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -114,6 +122,77 @@ double MeshMegabytes(vtkUnstructuredGrid* mesh)
 {
   return static_cast<double>(mesh->GetActualMemorySize()) / 1024.0;
 }
+
+double TableValue(vtkDataObject* data, const char* measure)
+{
+  auto* table = vtkTable::SafeDownCast(data);
+  auto* names = table ? vtkStringArray::SafeDownCast(table->GetColumnByName("Measure")) : nullptr;
+  auto* values = table ? vtkDoubleArray::SafeDownCast(table->GetColumnByName("Value")) : nullptr;
+  for (vtkIdType r = 0; names && values && r < table->GetNumberOfRows(); ++r)
+  {
+    if (names->GetValue(r) == measure)
+    {
+      return values->GetValue(r);
+    }
+  }
+  return 0.0;
+}
+
+/// ValveClosure at its defaults on the leaflet at the default resolution and finer ones (the
+/// rows' and columns' counts grown alike), up to @p maximumTriangles leaflet triangles.
+int BenchmarkClosure(vtkPolyData* cloud, int maximumTriangles, int repeats)
+{
+  const int sizes[][2] = { { 120, 15 }, { 170, 21 }, { 240, 30 }, { 340, 42 }, { 480, 57 } };
+  std::printf("| leaflet | triangles | nodes | mmHg | iterations | ValveClosure s | solve s | "
+              "solve ms / node | solve us / node-iteration | CPU s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& size : sizes)
+  {
+    const int triangles = 2 * size[0] * (size[1] - 1);
+    if (triangles > maximumTriangles)
+    {
+      break;
+    }
+    vtkNew<vtkPointCloudToLeaflet> leaflet;
+    leaflet->SetInputData(cloud);
+    leaflet->SetCircumferentialResolution(size[0]);
+    leaflet->SetRadialResolution(size[1]);
+    vtkNew<vtkChordaeGenerator> chordae;
+    chordae->SetInputConnection(leaflet->GetOutputPort());
+    chordae->Update();
+    vtkNew<vtkValveClosure> closure;
+    closure->SetInputConnection(chordae->GetOutputPort());
+    std::vector<double> solves;
+    const std::clock_t cpuStart = std::clock();
+    const double seconds = Time(
+      repeats,
+      [&] { closure->Modified(); },
+      [&]
+      {
+        closure->Update();
+        solves.push_back(TableValue(closure->GetOutputDataObject(1), "SolveTime"));
+      });
+    const double cpu =
+      static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC / static_cast<double>(repeats);
+    const double solve = Median(solves);
+    const double nodes = static_cast<double>(chordae->GetOutput()->GetNumberOfPoints());
+    const double iterations = TableValue(closure->GetOutputDataObject(1), "Iterations");
+    std::printf("| %d x %d | %d | %.0f | %.0f | %.0f | %.2f | %.2f | %.3f | %.3f | %.2f |\n",
+                size[0],
+                size[1],
+                triangles,
+                nodes,
+                TableValue(closure->GetOutputDataObject(1), "PressureReached"),
+                iterations,
+                seconds,
+                solve,
+                1e3 * solve / nodes,
+                1e6 * solve / (nodes * std::max(iterations, 1.0)),
+                cpu);
+    std::fflush(stdout);
+  }
+  return 0;
+}
 }
 
 int main(int argc, char* argv[])
@@ -122,11 +201,17 @@ int main(int argc, char* argv[])
   {
     std::fprintf(
       stderr,
-      "usage: %s CLOUD.csv AROUND DOWN OUT_DIR [REPEATS] | CLOUD.csv interactive [REPEATS]\n",
+      "usage: %s CLOUD.csv AROUND DOWN OUT_DIR [REPEATS] | CLOUD.csv interactive [REPEATS] | "
+      "CLOUD.csv closure [MAX_TRIANGLES] [REPEATS]\n",
       argv[0]);
     return 2;
   }
   vtkSmartPointer<vtkPolyData> cloud = ReadCloud(argv[1]);
+  if (std::string(argv[2]) == "closure")
+  {
+    return BenchmarkClosure(
+      cloud, argc > 3 ? std::atoi(argv[3]) : 54000, argc > 4 ? std::max(1, std::atoi(argv[4])) : 1);
+  }
   const bool interactive = std::string(argv[2]) == "interactive";
   const int around = interactive ? 120 : std::atoi(argv[2]);
   const int down = interactive ? 15 : std::atoi(argv[3]);
