@@ -91,6 +91,14 @@
  * does not converge in MaximumIterations stops the solve: the last converged state is kept,
  * Converged is false and a warning names the pressure reached. Non-finite numbers stop it the
  * same way, so no state holds NaN. Cost: O(nodes + elements + contact pairs) per iteration.
+ *
+ * **Units** (namespace mitral::closure, each VTK-free): MembraneMaterial (the laws, tension
+ * field and wrinkle penalty at one element), MembraneElements (the constant-strain triangles:
+ * fibre frames, forces, follower pressure, results), BendingHinges, ChordaeCables (the cables
+ * and their systolic lengthening), LeafletContact (closest point, exclusion, Verlet pairs,
+ * penalty), NodalAssembly (the residual and stiffness bounds they add to), ClosureValidation
+ * (mitral::ValidateClosureModel); ClosureSolver.cxx holds the supports, the prescribed motions
+ * and the dynamic relaxation that drives them.
  */
 #ifndef MitralKit_ClosureSolver_h
 #define MitralKit_ClosureSolver_h
