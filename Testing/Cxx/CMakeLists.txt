@@ -108,3 +108,11 @@ target_link_libraries(TestChordaeEditFilter PRIVATE MitralKit::Filters MitralKit
 add_test(NAME filters.TestChordaeEditFilter
   COMMAND TestChordaeEditFilter "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
 set_tests_properties(filters.TestChordaeEditFilter PROPERTIES FIXTURES_REQUIRED valve_family)
+# ValveClosure at its defaults on the valve family (23 of its 28 members; --all for every one):
+# full pressure, finite, no penetration, the closed members coapt without an orifice.
+add_executable(TestValveClosureFamily TestValveClosureFamily.cxx)
+target_link_libraries(TestValveClosureFamily PRIVATE MitralKit::Filters MitralKit::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::nlohmannjson)
+add_test(NAME filters.TestValveClosureFamily
+  COMMAND TestValveClosureFamily "${MITRALKIT_FAMILY_DIR}")
+set_tests_properties(filters.TestValveClosureFamily PROPERTIES FIXTURES_REQUIRED valve_family)
