@@ -836,13 +836,15 @@ void RunChain(ByteReader& in, unsigned laterSteps)
     Require(!measure.Name.empty(), "MeasureValve returned an unnamed measure");
   }
   MutateAndWriteDecks(in, h, model);
+  const std::vector<std::vector<Point3>> motions = fuzzrepairs::FuzzProcedures(
+    model, laterSteps >> 8, [&in]() { return static_cast<int>(in.U8()); }, Require);
   if (laterSteps & fuzzrepairs::Closure)
   {
-    fuzzrepairs::FuzzClosure(model, laterSteps, [&in]() { return in.F64(); }, Require);
+    fuzzrepairs::FuzzClosure(model, laterSteps, [&in]() { return in.F64(); }, Require, motions);
   }
   if (laterSteps & fuzzrepairs::SurfaceImport)
   {
-    fuzzrepairs::FuzzSurfaceImport(model, 8 + 8 * static_cast<int>(laterSteps >> 6), 6, Require);
+    fuzzrepairs::FuzzSurfaceImport(model, 8 + 8 * static_cast<int>((laterSteps >> 6) & 3u), 6, Require);
   }
 }
 }
@@ -850,7 +852,9 @@ void RunChain(ByteReader& in, unsigned laterSteps)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   ByteReader in(data, size);
-  RunChain(in, size > 0 ? data[size - 1] : 0u); // the last byte chooses the later steps
+  // The last two bytes choose the later steps: closure and import, procedures.
+  const unsigned laterSteps = (size > 0 ? data[size - 1] : 0u) | (size > 1 ? data[size - 2] << 8 : 0u);
+  RunChain(in, laterSteps);
 
   // The same bytes as a CalculiX result file.
   std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));
