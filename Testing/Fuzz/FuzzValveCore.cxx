@@ -798,7 +798,16 @@ void MutateAndWriteDecks(ByteReader& in, const Header& h, mitral::FEModel model)
   WriteDecks(model, options);
 }
 
-void RunChain(ByteReader& in, unsigned laterSteps)
+/// The input read backwards from its third-last byte: the procedures' parameters, at places a
+/// seed can set without knowing how much of the input the chain before them reads.
+struct TailReader
+{
+  const std::uint8_t* Data;
+  std::size_t Left;
+  int U8() { return this->Left > 0 ? this->Data[--this->Left] : 0; }
+};
+
+void RunChain(ByteReader& in, unsigned laterSteps, TailReader tail)
 {
   const Header h = ReadHeader(in);
   int columns = 0;
@@ -837,7 +846,7 @@ void RunChain(ByteReader& in, unsigned laterSteps)
   }
   MutateAndWriteDecks(in, h, model);
   const std::vector<std::vector<Point3>> motions = fuzzrepairs::FuzzProcedures(
-    model, laterSteps >> 8, [&in]() { return static_cast<int>(in.U8()); }, Require);
+    model, laterSteps >> 8, [&tail]() { return tail.U8(); }, Require);
   if (laterSteps & fuzzrepairs::Closure)
   {
     fuzzrepairs::FuzzClosure(model, laterSteps, [&in]() { return in.F64(); }, Require, motions);
@@ -854,7 +863,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ByteReader in(data, size);
   // The last two bytes choose the later steps: closure and import, procedures.
   const unsigned laterSteps = (size > 0 ? data[size - 1] : 0u) | (size > 1 ? data[size - 2] << 8 : 0u);
-  RunChain(in, laterSteps);
+  RunChain(in, laterSteps, TailReader{ data, size > 2 ? size - 2 : 0 });
 
   // The same bytes as a CalculiX result file.
   std::istringstream text(std::string(reinterpret_cast<const char*>(data), size));
