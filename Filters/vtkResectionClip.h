@@ -18,21 +18,15 @@
  * a leaflet attachment are removed; every set is updated to what remains. Field data:
  * CutEdge1Length, CutEdge2Length, RemovedArea, SuturePairCount, MinimumAngle,
  * MaximumAspectRatio and the updated AnnulusPerimeter, FreeEdgePerimeter and LeafletArea.
+ *
+ * The algorithm is mitral::Resect (Core/Resection.h); this class converts the mesh and its sets,
+ * reports what the core found and writes its result back as VTK data.
  */
 #ifndef vtkResectionClip_h
 #define vtkResectionClip_h
 
 #include "MitralKitFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
-
-#include <iosfwd>
-#include <vector>
-
-class vtkPointSet;
-namespace mitral
-{
-struct HalfSpace;
-}
 
 class MITRALKITFILTERS_EXPORT vtkResectionClip : public vtkUnstructuredGridAlgorithm
 {
@@ -128,9 +122,6 @@ protected:
   double SegmentWidth = 0.0;
 
 private:
-  /// The region of the Segment preset, or empty with the reason in @p bad.
-  std::vector<mitral::HalfSpace> SegmentRegion(vtkPointSet* input, std::ostringstream& bad) const;
-
   vtkResectionClip(const vtkResectionClip&) = delete;
   void operator=(const vtkResectionClip&) = delete;
 };

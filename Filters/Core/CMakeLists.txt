@@ -17,6 +17,7 @@ add_library(MitralKitCore STATIC
   AnnulusCurve.cxx SurfacePaths.cxx SurfaceColumns.cxx
   SuturePairing.cxx
   ResectionPresets.cxx
+  Resection.cxx
   EdgeToEdgeStitch.cxx
   AnnuloplastyRing.cxx
   ModelPacking.cxx
