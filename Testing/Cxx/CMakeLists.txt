@@ -21,6 +21,11 @@ foreach(test IN LISTS core_tests)
   target_link_libraries(${test} PRIVATE MitralKit::Core)
   add_test(NAME core.${test} COMMAND ${test})
 endforeach()
+# The resection core (cut, suture pairs, pruned chordae, measures) on hand-checkable leaflets
+# and the analytic valve.
+add_executable(TestResection TestResection.cxx)
+target_link_libraries(TestResection PRIVATE MitralKit::Core)
+add_test(NAME core.TestResection COMMAND TestResection)
 
 # Filter tests: link the filter module and VTK only.
 set(filter_tests
