@@ -2,6 +2,7 @@
 // vtkResectionClip on the sample valves: a P2 quadrangular and an A2 triangular resection,
 // straight cuts, areas, suture pairs, chordae afterwards, and bad input.
 #include "FilterTestUtilities.h"
+#include "ShellTopology.h"
 #include "SurfaceCut.h"
 #include "TestHarness.h"
 #include "vtkChordaeGenerator.h"
@@ -16,6 +17,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 using mitral::Point3;
 using mitraltest::CountMembers;
@@ -137,6 +139,32 @@ double ReferenceRemovedArea(const std::string& name, const std::vector<mitral::H
   return area;
 }
 
+/// Length of the boundary edges of @p mesh's shells with both ends in node set @p set.
+double BoundaryLengthOfSet(vtkUnstructuredGrid* mesh, const std::string& set)
+{
+  vtkDataArray* member = mesh->GetPointData()->GetArray(("NSET_" + set).c_str());
+  mitral::ShellTopology topology;
+  vtkNew<vtkIdList> ids;
+  std::vector<Point3> nodes;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    nodes.emplace_back(mesh->GetPoint(p));
+  }
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    if (mesh->GetCell(c)->GetCellDimension() == 2)
+    {
+      mesh->GetCellPoints(c, ids);
+      std::vector<int> corners(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+      topology.AddFace(corners.data(), corners.size());
+    }
+  }
+  topology.Finish();
+  return mitral::ShellTopology::Length(
+    topology.BoundaryEdgesWithin([member](int id) { return member->GetComponent(id, 0) == 1; }),
+    nodes);
+}
+
 void CheckResection(const std::string& name,
                     vtkResectionClip* clip,
                     vtkUnstructuredGrid* input,
@@ -174,7 +202,18 @@ void CheckResection(const std::string& name,
   vtkDataArray* e1 = out->GetPointData()->GetArray("NSET_CUT_EDGE_1");
   vtkDataArray* e2 = out->GetPointData()->GetArray("NSET_CUT_EDGE_2");
   vtkDataArray* u = out->GetPointData()->GetArray("SutureDisplacement");
-  CHECK(e1 && e2 && u);
+  // The suture arrays cover every output node: two unsigned-char sets and a vector.
+  const vtkIdType outNodes = out->GetNumberOfPoints();
+  const bool sutureArrays = e1 && e2 && u && e1->GetDataType() == VTK_UNSIGNED_CHAR &&
+                            e2->GetDataType() == VTK_UNSIGNED_CHAR &&
+                            e1->GetNumberOfTuples() == outNodes &&
+                            e2->GetNumberOfTuples() == outNodes &&
+                            u->GetNumberOfComponents() == 3 && u->GetNumberOfTuples() == outNodes;
+  CHECK(sutureArrays);
+  if (!sutureArrays)
+  {
+    return;
+  }
   const long n1 = CountMembers(out->GetPointData(), "NSET_CUT_EDGE_1");
   const long n2 = CountMembers(out->GetPointData(), "NSET_CUT_EDGE_2");
   const double pairs = FieldValue(out, "SuturePairCount");
@@ -233,8 +272,8 @@ void CheckResection(const std::string& name,
   const double removedArea = FieldValue(out, "RemovedArea");
   const double reference = ReferenceRemovedArea(name, region);
   const double before = FieldValue(input, "LeafletArea");
-  std::cout << name << ": removed area " << removedArea << " mm2, fine-mesh reference "
-            << reference << " mm2\n";
+  std::cout << name << ": removed area " << removedArea << " mm2, fine-mesh reference " << reference
+            << " mm2\n";
   CHECK(std::fabs(removedArea - reference) < 0.01 * reference);
   CHECK_NEAR(
     FieldValue(out, "LeafletArea") + removedArea, before, 1e-4 * before); // snapping moves nodes
@@ -255,6 +294,15 @@ void CheckResection(const std::string& name,
             << " deg, max aspect " << FieldValue(out, "MaximumAspectRatio") << ", annulus "
             << FieldValue(out, "AnnulusPerimeter") << " mm\n";
   CHECK(FieldValue(out, "MinimumAngle") > 10.0);
+  // The perimeters are those of the repaired leaflet's own boundary, new nodes included.
+  for (const char* set : { "ANNULUS", "FREE_EDGE" })
+  {
+    const double measured = BoundaryLengthOfSet(out, set);
+    CHECK(measured > 40.0);
+    CHECK_NEAR(FieldValue(out, set[0] == 'A' ? "AnnulusPerimeter" : "FreeEdgePerimeter"),
+               measured,
+               1e-9 * measured);
+  }
 
   // Chordae on the repaired leaflet attach to free-edge nodes only.
   vtkSmartPointer<vtkUnstructuredGrid> chordae = WithChordae(out);
@@ -274,21 +322,27 @@ void CheckResection(const std::string& name,
       }
     }
   }
+  // Every chord end on the leaflet is a free-edge node, and every free-edge node holds one.
   int attachedOffFreeEdge = 0;
+  std::set<vtkIdType> attachedFreeEdge;
   for (vtkIdType c = 0; c < chordae->GetNumberOfCells(); ++c)
   {
     if (chordae->GetCellType(c) == VTK_LINE)
     {
       chordae->GetCellPoints(c, ids);
-      for (vtkIdType k = 0; k < 2; ++k)
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
       {
         const vtkIdType p = ids->GetId(k);
-        attachedOffFreeEdge +=
-          leafletNode[static_cast<std::size_t>(p)] && free->GetComponent(p, 0) != 1;
+        if (leafletNode[static_cast<std::size_t>(p)])
+        {
+          attachedOffFreeEdge += free->GetComponent(p, 0) != 1;
+          attachedFreeEdge.insert(p);
+        }
       }
     }
   }
   CHECK(attachedOffFreeEdge == 0);
+  CHECK(freeEdge > 0 && static_cast<long>(attachedFreeEdge.size()) == freeEdge);
 
   // The leaflet's element sets pass through the chordae unchanged: the same shells, and no
   // chordae element among them.
