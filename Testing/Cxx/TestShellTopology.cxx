@@ -49,9 +49,9 @@ int main()
   CHECK(topology.Edges().size() == 17u);
   CHECK(topology.BoundaryEdges().size() == 10u);
   CHECK_NEAR(ShellTopology::Length(topology.BoundaryEdges(), nodes), 10.0, 1e-12);
-  CHECK(topology.Uses(5, 6) == 2);  // interior edge
-  CHECK(topology.Uses(1, 0) == 1);  // boundary edge, either order
-  CHECK(topology.Uses(0, 5) == 0);  // a diagonal is no edge
+  CHECK(topology.Uses(5, 6) == 2); // interior edge
+  CHECK(topology.Uses(1, 0) == 1); // boundary edge, either order
+  CHECK(topology.Uses(0, 5) == 0); // a diagonal is no edge
   CHECK(topology.IsBoundary(3, 7));
   CHECK(!topology.IsBoundary(1, 5));
   CHECK(topology.UsedNodes().size() == 12u);
@@ -116,5 +116,22 @@ int main()
   }
   incremental.Finish();
   CHECK(incremental.Edges() == topology.Edges());
+
+  // Chordae groups as the resection finds them: trusses reduced to their joining nodes are faces
+  // of two corners, one corner (a truss from a leaflet node to a tip) or none (skipped). Nodes
+  // 1-2-3 form one group through two trusses, 5 stands alone, 4 and 6-7 are used by no face.
+  ShellTopology groups;
+  const std::vector<std::vector<int>> trusses{ { 1, 2 }, { 2, 3 }, { 5 }, {}, { 7, 7 } };
+  for (const std::vector<int>& truss : trusses)
+  {
+    groups.AddFace(truss.data(), truss.size());
+  }
+  groups.Finish();
+  int groupCount = 0;
+  const std::vector<int> group = groups.Pieces(8, &groupCount);
+  CHECK(groupCount == 3);
+  CHECK(group[1] == group[2] && group[2] == group[3] && group[1] != group[5]);
+  CHECK(group[7] >= 0 && group[7] != group[5] && group[7] != group[1]);
+  CHECK(group[0] == -1 && group[4] == -1 && group[6] == -1);
   return mitraltest::Finish("TestShellTopology");
 }
