@@ -26,6 +26,7 @@
 #include "LeafletMesh.h"
 #include "LeafletSurface.h"
 #include "MeshQuality.h"
+#include "Resection.h"
 #include "SurfaceCut.h"
 #include "SuturePairing.h"
 #include "ValveMeasures.h"
@@ -241,58 +242,44 @@ bool AddChordae(const Shells& surface, ChordaeInput input, mitral::Chordae& chor
   return true;
 }
 
-/// Set membership of every node of @p cut, new nodes interpolated as vtkResectionClip does:
-/// a new node is a member when both ends of its edge are.
-void CutNodeSets(const mitral::SurfaceCut& cut,
-                 const mitral::LeafletMesh& mesh,
-                 std::vector<char>& annulus,
-                 std::vector<char>& freeEdge)
+/// The repaired leaflet as vtkResectionClip writes it: the kept nodes in their order (@p newId:
+/// cut node -> shell node, -1 where not kept) with the sets the resection carried onto them, and
+/// the kept faces.
+Shells KeptShells(const mitral::ResectionResult& result, std::vector<int>& newId)
 {
-  const std::size_t count = cut.Nodes.size();
-  annulus.assign(count, 0);
-  freeEdge.assign(count, 0);
-  for (std::size_t p = 0; p < count; ++p)
+  const mitral::SurfaceCut& cut = result.Cut;
+  Require(result.KeptNode.size() == cut.Nodes.size(), "Resect: KeptNode does not cover every node");
+  for (const std::vector<double>* set : { &result.Annulus, &result.FreeEdge })
   {
-    if (p < static_cast<std::size_t>(cut.InputNodeCount))
-    {
-      annulus[p] = mesh.IsAnnulusNode(static_cast<int>(p));
-      freeEdge[p] = mesh.IsFreeEdgeNode(static_cast<int>(p));
-      continue;
-    }
-    const mitral::EdgePoint& e = cut.NewNodes[p - static_cast<std::size_t>(cut.InputNodeCount)];
+    Require(set->size() == cut.Nodes.size(), "Resect: a carried node set does not cover every node");
+  }
+  for (std::size_t k = 0; k < cut.NewNodes.size(); ++k)
+  {
+    const mitral::EdgePoint& e = cut.NewNodes[k];
+    const std::size_t p = static_cast<std::size_t>(cut.InputNodeCount) + k;
     Require(e.A >= 0 && e.B >= 0 && static_cast<std::size_t>(e.A) < p &&
               static_cast<std::size_t>(e.B) < p,
             "a new node of the cut lies on an edge of later nodes");
-    annulus[p] = annulus[static_cast<std::size_t>(e.A)] && annulus[static_cast<std::size_t>(e.B)];
-    freeEdge[p] =
-      freeEdge[static_cast<std::size_t>(e.A)] && freeEdge[static_cast<std::size_t>(e.B)];
   }
-}
-
-/// The cut's kept faces over the nodes they use, renumbered (@p newId: cut node -> shell node).
-Shells KeptShells(const mitral::SurfaceCut& cut,
-                  const mitral::LeafletMesh& mesh,
-                  std::vector<int>& newId)
-{
-  std::vector<char> annulus;
-  std::vector<char> freeEdge;
-  CutNodeSets(cut, mesh, annulus, freeEdge);
   Shells shells;
   newId.assign(cut.Nodes.size(), -1);
+  for (std::size_t p = 0; p < cut.Nodes.size(); ++p)
+  {
+    if (result.KeptNode[p])
+    {
+      newId[p] = static_cast<int>(shells.Nodes.size());
+      shells.Nodes.push_back(cut.Nodes[p]);
+      shells.Annulus.push_back(result.Annulus[p] != 0.0);
+      shells.FreeEdge.push_back(result.FreeEdge[p] != 0.0);
+    }
+  }
   for (const mitral::CutFace& face : cut.Kept)
   {
     std::vector<int> ids;
     for (int id : face.Nodes)
     {
-      int& renumbered = newId[static_cast<std::size_t>(id)];
-      if (renumbered < 0)
-      {
-        renumbered = static_cast<int>(shells.Nodes.size());
-        shells.Nodes.push_back(cut.Nodes[static_cast<std::size_t>(id)]);
-        shells.Annulus.push_back(annulus[static_cast<std::size_t>(id)]);
-        shells.FreeEdge.push_back(freeEdge[static_cast<std::size_t>(id)]);
-      }
-      ids.push_back(renumbered);
+      Require(newId[static_cast<std::size_t>(id)] >= 0, "a kept face uses a node that is not kept");
+      ids.push_back(newId[static_cast<std::size_t>(id)]);
     }
     shells.Faces.push_back(std::move(ids));
     shells.Parents.push_back(face.Parent);
@@ -554,7 +541,7 @@ Point3 InBox(const int bytes[3], const Point3& extent, double divisor)
   return Point3(bytes[0], bytes[1], bytes[2]).cwiseProduct(extent) / divisor;
 }
 
-/// The region the header describes, or none where the filter would refuse it.
+/// The region the header describes, made and checked as the filter does (none where refused).
 std::vector<mitral::HalfSpace> Region(const Header& h, const std::vector<Point3>& nodes)
 {
   Point3 middle;
@@ -564,26 +551,21 @@ std::vector<mitral::HalfSpace> Region(const Header& h, const std::vector<Point3>
   const Point3 a(h.Region[3], h.Region[4], h.Region[5]);
   const Point3 b(h.Region[6], h.Region[7], h.Region[8]);
   std::vector<mitral::HalfSpace> region;
-  if (h.FlagsA & TwoPlanes)
-  {
-    // A wedge: two planes through points near the centre, normals from the bytes.
-    if (a.norm() > 0.0 && b.norm() > 0.0 && a.normalized().cross(b.normalized()).norm() >= 1e-6)
-    {
-      region.push_back({ centre, a.normalized() });
-      region.push_back({ centre + 0.01 * extent, b.normalized() });
-    }
-    return region;
-  }
-  const Point3 size = a.cwiseAbs().cwiseProduct(extent) / 64.0;
-  if (size.allFinite() && size.minCoeff() > 0.0)
-  {
-    region = mitral::BoxRegion(centre, size, b * (180.0 / 128.0));
-  }
+  std::string error;
+  // A wedge: two planes through points near the centre, normals from the bytes; or a box.
+  const bool made =
+    (h.FlagsA & TwoPlanes)
+      ? mitral::MakeWedgeResectionRegion(centre, a, centre + 0.01 * extent, b, region, &error)
+      : mitral::MakeBoxResectionRegion(
+          centre, a.cwiseAbs().cwiseProduct(extent) / 64.0, b * (180.0 / 128.0), region, &error);
+  Require(made == !region.empty(), "a resection region builder disagrees with its own result");
+  Require(made || !error.empty(), "a resection region was refused without a reason");
   return region;
 }
 
-/// The resection as vtkResectionClip runs it. Returns the kept shells (the intact ones when
-/// nothing is cut) and, when @p paired, the suture sides as ids of those shells.
+/// The resection through mitral::Resect, the entry point vtkResectionClip calls. Returns the
+/// kept shells (the intact ones when nothing is cut) and, when @p paired, the suture sides as ids
+/// of those shells.
 Shells Resect(const Header& h,
               const mitral::LeafletMesh& mesh,
               mitral::SutureSides& sides,
@@ -595,67 +577,56 @@ Shells Resect(const Header& h,
   {
     return IntactShells(mesh);
   }
-  std::vector<int> offsets{ 0 };
+  mitral::ResectionInput input;
+  input.Nodes = mesh.Grid.Nodes;
   for (int e = 0; e < mesh.GetNumberOfElements(); ++e)
   {
-    offsets.push_back((e + 1) * mesh.NodesPerElement);
+    input.ShellOffsets.push_back((e + 1) * mesh.NodesPerElement);
   }
-  mitral::SurfaceCut cut =
-    mitral::CutSurface(mesh.Grid.Nodes, offsets, mesh.Connectivity, region, h.SnapFraction);
-  CheckCut(cut, mesh);
-  if (cut.Removed.empty() || cut.Kept.empty())
+  input.ShellConnectivity = mesh.Connectivity;
+  for (int p = 0; p < static_cast<int>(mesh.Grid.Nodes.size()); ++p)
+  {
+    input.Annulus.push_back(mesh.IsAnnulusNode(p) ? 1.0 : 0.0);
+    input.FreeEdge.push_back(mesh.IsFreeEdgeNode(p) ? 1.0 : 0.0);
+  }
+  mitral::ResectionOptions options;
+  options.Region = region;
+  options.SnapFraction = h.SnapFraction;
+  const mitral::ResectionResult result = mitral::Resect(input, options);
+  if (result.Outcome == mitral::ResectionOutcome::NoShells)
+  {
+    Require(mesh.GetNumberOfElements() == 0, "Resect found no shells in a meshed leaflet");
+    return IntactShells(mesh);
+  }
+  CheckCut(result.Cut, mesh);
+  if (result.Outcome != mitral::ResectionOutcome::Resected)
   {
     return IntactShells(mesh); // the filter passes the leaflet through or refuses
   }
-  std::vector<char> isAnnulus;
-  std::vector<char> isFreeEdge;
-  CutNodeSets(cut, mesh, isAnnulus, isFreeEdge);
-  std::vector<Point3> annulusNodes;
-  for (int p = 0; p < cut.InputNodeCount; ++p)
-  {
-    if (mesh.IsAnnulusNode(p))
-    {
-      annulusNodes.push_back(cut.Nodes[static_cast<std::size_t>(p)]);
-    }
-  }
-  const auto plane = mitral::FitPlane(annulusNodes.size() >= 3 ? annulusNodes : cut.Nodes);
-  Point3 regionCentre = Point3::Zero();
-  double weight = 0.0;
-  for (const mitral::CutFace& face : cut.Removed)
-  {
-    for (int id : face.Nodes)
-    {
-      regionCentre += cut.Nodes[static_cast<std::size_t>(id)];
-      weight += 1.0;
-    }
-  }
-  regionCentre /= std::max(weight, 1.0);
-  const std::vector<std::vector<int>> chains = mitral::FindCutChains(cut.Kept, cut.OnPlane);
-  for (const std::vector<int>& chain : chains)
+  for (const std::vector<int>& chain : result.CutChains)
   {
     Require(chain.size() >= 2, "FindCutChains returned a chain of fewer than 2 nodes");
     for (int id : chain)
     {
-      Require(id >= 0 && static_cast<std::size_t>(id) < cut.Nodes.size(),
+      Require(id >= 0 && static_cast<std::size_t>(id) < result.Cut.Nodes.size(),
               "FindCutChains returned a node id out of range");
     }
   }
-  std::string why;
-  paired = mitral::MakeSutureSides(
-    chains, cut.Nodes, isFreeEdge, { plane.first, plane.second, regionCentre }, sides, &why);
+  paired = result.Paired;
   if (paired)
   {
-    mitral::EqualizeSutureSides(sides, cut);
-    CheckCut(cut, mesh);
-    Require(sides.Side1.size() == sides.Side2.size(),
+    Require(result.Sides.Side1.size() == result.Sides.Side2.size(),
             "EqualizeSutureSides left sides of different lengths");
+    Require(result.Measures.SuturePairCount == static_cast<int>(result.Sides.Side1.size()),
+            "Resect counts suture pairs other than its sides hold");
+    sides = result.Sides;
   }
   else
   {
-    Require(!why.empty(), "MakeSutureSides failed without a reason");
+    Require(!result.NoPairReason.empty(), "MakeSutureSides failed without a reason");
   }
   std::vector<int> shellId;
-  Shells kept = KeptShells(cut, mesh, shellId);
+  Shells kept = KeptShells(result, shellId);
   if (paired)
   {
     for (std::vector<int>* side : { &sides.Side1, &sides.Side2 })
