@@ -174,7 +174,8 @@ struct ResectionResult
 /// SuturePairCount, SnappedNodeCount, MinimumAngle, MaximumAspectRatio.
 std::vector<ValveMeasure> ResectionFigures(const ResectionMeasures& measures);
 
-/// Resects @p mesh by @p options. Only Outcome == Resected fills more than Outcome and Cut.
+/// Resects @p mesh by @p options. Cut is filled unless Outcome is NoShells; the rest only when
+/// Outcome is Resected.
 ResectionResult Resect(const ResectionInput& mesh, const ResectionOptions& options);
 }
 

@@ -251,7 +251,7 @@ Shells KeptShells(const mitral::ResectionResult& result, std::vector<int>& newId
   Require(result.KeptNode.size() == cut.Nodes.size(), "Resect: KeptNode does not cover every node");
   for (const std::vector<double>* set : { &result.Annulus, &result.FreeEdge })
   {
-    Require(set->size() == cut.Nodes.size(), "Resect: a carried node set does not cover every node");
+    Require(set->size() == cut.Nodes.size(), "Resect: a carried set does not cover every node");
   }
   for (std::size_t k = 0; k < cut.NewNodes.size(); ++k)
   {
