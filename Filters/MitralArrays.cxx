@@ -99,48 +99,34 @@ bool GetValveLandmarks(vtkFieldData* fieldData, ValveLandmarks& landmarks)
 
 ValveLandmarks LandmarksOf(vtkDataSet* mesh)
 {
-  ValveLandmarks landmarks;
+  // The sets in plain form, for the one core rule (LandmarksOfSets).
   vtkDataArray* annulusSet = mesh->GetPointData()->GetArray("NSET_ANNULUS");
   vtkDataArray* freeEdgeSet = mesh->GetPointData()->GetArray("NSET_FREE_EDGE");
   vtkDataArray* anteriorSet = mesh->GetCellData()->GetArray("ELSET_ANTERIOR");
-  std::vector<Point3> annulus;
-  std::vector<vtkIdType> annulusIds;
-  Point3 freeEdge = Point3::Zero();
-  int freeEdgeCount = 0;
+  std::vector<Point3> nodes(static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  std::vector<int> annulus;
+  std::vector<int> freeEdge;
   for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
   {
-    Point3 x;
-    mesh->GetPoint(p, x.data());
+    mesh->GetPoint(p, nodes[static_cast<std::size_t>(p)].data());
     if (InSet(annulusSet, p))
     {
-      annulus.push_back(x);
-      annulusIds.push_back(p);
+      annulus.push_back(static_cast<int>(p));
     }
     if (InSet(freeEdgeSet, p))
     {
-      freeEdge += x;
-      ++freeEdgeCount;
+      freeEdge.push_back(static_cast<int>(p));
     }
   }
-  if (freeEdgeCount > 0)
+  ValveLandmarks carried;
+  if (GetValveLandmarks(mesh->GetFieldData(), carried))
   {
-    freeEdge /= freeEdgeCount;
+    return LandmarksOfSets(nodes, annulus, {}, freeEdge, &carried);
   }
-  if (GetValveLandmarks(mesh->GetFieldData(), landmarks))
-  {
-    for (int k = 0; k < 2; ++k)
-    {
-      landmarks.CommissurePoints[static_cast<std::size_t>(k)] = LoopPointAtAngle(
-        landmarks.Frame, annulus, landmarks.CommissureAngles[static_cast<std::size_t>(k)]);
-    }
-    landmarks.AnteriorMidpoint = LoopPointAtAngle(landmarks.Frame, annulus, 0.0);
-    return landmarks;
-  }
-  // Anterior annulus nodes: those of an anterior element.
-  std::vector<char> anterior(annulus.size(), 0);
+  std::vector<char> onAnterior;
   if (anteriorSet)
   {
-    std::vector<char> onAnterior(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+    onAnterior.assign(nodes.size(), 0);
     vtkNew<vtkIdList> ids;
     for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
     {
@@ -153,12 +139,8 @@ ValveLandmarks LandmarksOf(vtkDataSet* mesh)
         }
       }
     }
-    for (std::size_t k = 0; k < annulus.size(); ++k)
-    {
-      anterior[k] = onAnterior[static_cast<std::size_t>(annulusIds[k])];
-    }
   }
-  return LandmarksFromMesh(annulus, anterior, freeEdge);
+  return LandmarksOfSets(nodes, annulus, onAnterior, freeEdge);
 }
 
 vtkIdType FirstNonFinitePoint(vtkPoints* points)

@@ -58,8 +58,9 @@ void SetValveLandmarks(vtkFieldData* fieldData, const ValveLandmarks& landmarks)
 bool GetValveLandmarks(vtkFieldData* fieldData, ValveLandmarks& landmarks);
 
 /// The landmarks of a valve mesh: from its field data when it carries them (the commissure
-/// points are then the annulus nodes at the commissure angles), otherwise derived from its
-/// NSET_ANNULUS, ELSET_ANTERIOR and NSET_FREE_EDGE sets (LandmarksFromMesh).
+/// points are then the annulus points at the commissure angles), otherwise derived from its
+/// NSET_ANNULUS, ELSET_ANTERIOR and NSET_FREE_EDGE sets. The sets are handed to the core rule
+/// LandmarksOfSets, which FE models use too (LandmarksOfModel).
 ValveLandmarks LandmarksOf(vtkDataSet* mesh);
 
 /// Replaces @p table's contents by @p rows as the columns Measure, Value and Unit (the table

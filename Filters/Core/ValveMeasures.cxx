@@ -109,16 +109,48 @@ std::vector<double> ChordLengths(const FEModel& model, const std::vector<int>& e
 }
 }
 
+ValveLandmarks LandmarksOfSets(const std::vector<Point3>& nodes,
+                               const std::vector<int>& annulus,
+                               const std::vector<char>& onAnterior,
+                               const std::vector<int>& freeEdge,
+                               const ValveLandmarks* carried)
+{
+  std::vector<Point3> loop;
+  std::vector<char> anterior;
+  for (int id : annulus)
+  {
+    const auto k = static_cast<std::size_t>(id);
+    loop.push_back(nodes[k]);
+    anterior.push_back(k < onAnterior.size() ? onAnterior[k] : 0);
+  }
+  if (carried)
+  {
+    ValveLandmarks landmarks = *carried;
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+      landmarks.CommissurePoints[k] =
+        LoopPointAtAngle(landmarks.Frame, loop, landmarks.CommissureAngles[k]);
+    }
+    landmarks.AnteriorMidpoint = LoopPointAtAngle(landmarks.Frame, loop, 0.0);
+    return landmarks;
+  }
+  Point3 centroid = Point3::Zero();
+  for (int id : freeEdge)
+  {
+    centroid += nodes[static_cast<std::size_t>(id)];
+  }
+  if (!freeEdge.empty())
+  {
+    centroid /= static_cast<double>(freeEdge.size());
+  }
+  return LandmarksFromMesh(loop, anterior, centroid);
+}
+
 ValveLandmarks LandmarksOfModel(const FEModel& model, const std::vector<int>& annulusSet)
 {
   if (model.HasLandmarks)
   {
     return model.Landmarks;
-  }
-  std::vector<Point3> annulus;
-  for (int id : annulusSet)
-  {
-    annulus.push_back(model.Nodes[static_cast<std::size_t>(id)]);
   }
   // Anterior annulus nodes: those of an ANTERIOR element.
   std::vector<char> onAnterior(model.Nodes.size(), 0);
@@ -126,26 +158,16 @@ ValveLandmarks LandmarksOfModel(const FEModel& model, const std::vector<int>& an
   {
     for (int e : *anterior)
     {
-      for (int k = model.Offsets[static_cast<std::size_t>(e)]; k < model.Offsets[static_cast<std::size_t>(e) + 1]; ++k)
+      const auto at = static_cast<std::size_t>(e);
+      for (int k = model.Offsets[at]; k < model.Offsets[at + 1]; ++k)
       {
         onAnterior[static_cast<std::size_t>(model.Connectivity[static_cast<std::size_t>(k)])] = 1;
       }
     }
   }
-  std::vector<char> flags;
-  for (int id : annulusSet)
-  {
-    flags.push_back(onAnterior[static_cast<std::size_t>(id)]);
-  }
-  Point3 below = Point3::Zero();
-  if (const std::vector<int>* freeEdge = FEModel::FindSet(model.NodeSets, "FREE_EDGE"))
-  {
-    for (int id : *freeEdge)
-    {
-      below += model.Nodes[static_cast<std::size_t>(id)] / static_cast<double>(freeEdge->size());
-    }
-  }
-  return LandmarksFromMesh(annulus, flags, below);
+  const std::vector<int>* freeEdge = FEModel::FindSet(model.NodeSets, "FREE_EDGE");
+  return LandmarksOfSets(
+    model.Nodes, annulusSet, onAnterior, freeEdge ? *freeEdge : std::vector<int>());
 }
 
 double FindMeasure(const std::vector<ValveMeasure>& measures, const std::string& name)

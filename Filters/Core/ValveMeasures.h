@@ -34,8 +34,20 @@ struct ValveMeasure
 
 std::vector<ValveMeasure> MeasureValve(const FEModel& model);
 
-/// The model's landmarks: its own when it carries them, else derived from the annulus nodes
-/// @p annulusSet, the ANTERIOR elements and the FREE_EDGE nodes.
+/// The landmarks of a valve mesh from its sets, the one rule for VTK data (LandmarksOf) and FE
+/// models (LandmarksOfModel). With @p carried (the frame and commissure angles the mesh carries)
+/// those, the commissure points and the anterior midpoint then found on the annulus; else derived
+/// by LandmarksFromMesh from the ANNULUS nodes @p annulus (ids into @p nodes, in that order),
+/// which of them an ANTERIOR element uses (@p onAnterior, one flag per node, may be empty) and the
+/// centroid of the FREE_EDGE nodes @p freeEdge as the ventricular side.
+ValveLandmarks LandmarksOfSets(const std::vector<Point3>& nodes,
+                               const std::vector<int>& annulus,
+                               const std::vector<char>& onAnterior,
+                               const std::vector<int>& freeEdge,
+                               const ValveLandmarks* carried = nullptr);
+
+/// The model's landmarks: its own when it carries them, else LandmarksOfSets from the annulus
+/// nodes @p annulusSet, the ANTERIOR elements and the FREE_EDGE nodes.
 ValveLandmarks LandmarksOfModel(const FEModel& model, const std::vector<int>& annulusSet);
 
 /// The value of measure @p name, or NaN when it is not in @p measures.
