@@ -14,8 +14,10 @@
  * data: ChordCount, MainChordCount, SubChordCount, ChordLengthMin/Mean/Max and
  * MainChordLengthMin/Max (mm), PapillaryTip1/2 (the positions used).
  *
- * Topology: see mitral::BuildChordae. With AutoPlacePapillaryMuscles on (the default) the tips
- * come from mitral::EstimatePapillaryTips; off, they are PapillaryMuscle1/2.
+ * The work is mitral::AddChordae (ChordaeBuilder.h): this filter hands it the mesh and its sets
+ * and turns its result back into VTK data. Topology: see mitral::BuildChordae. With
+ * AutoPlacePapillaryMuscles on (the default) the tips come from mitral::EstimatePapillaryTips;
+ * off, they are PapillaryMuscle1/2.
  */
 #ifndef vtkChordaeGenerator_h
 #define vtkChordaeGenerator_h

@@ -11,6 +11,7 @@ add_library(MitralKitCore STATIC
   MeshQuality.cxx
   AbaqusDeck.cxx CalculixDeck.cxx DeckSections.cxx DeckValidation.cxx
   ChordaeTopology.cxx
+  ChordaeBuilder.cxx
   ChordaeEditing.cxx
   ShellTopology.cxx
   SurfaceCut.cxx

@@ -44,6 +44,8 @@ std::vector<FreeEdgePiece> OrderFreeEdge(const std::vector<int>& freeEdgeNodes,
 struct ChordaeParameters
 {
   std::array<Point3, 2> PapillaryTips;
+  /// AddChordae only: estimate the tips (EstimatePapillaryTips) instead of PapillaryTips.
+  bool AutoPlacePapillaryMuscles = false;
   int MainChordGroupSize = 5;
   int ElementsPerChord = 6;
   double BranchFraction = 0.5;
