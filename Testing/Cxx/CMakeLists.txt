@@ -4,6 +4,7 @@ set(core_tests
   TestLeafletSurface
   TestAbaqusDeck
   TestChordaeTopology
+  TestChordaeBuilder
   TestChordaeEditing
   TestFrdResults
   TestFuzzRegressions
