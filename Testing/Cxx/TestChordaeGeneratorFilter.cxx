@@ -348,6 +348,39 @@ void TestBadInput()
 }
 }
 
+/// PrintSelf names every property of the ChordaeGenerator proxy with its value (the XML lists
+/// them), and the filter has no enumerated property whose setter could clamp a value silently.
+void TestPrintSelfCoversProxy()
+{
+  std::ifstream in(DataDir + "/../XML/ChordaeGenerator.xml");
+  std::stringstream xml;
+  xml << in.rdbuf();
+  const std::string text = xml.str();
+  CHECK(text.find("EnumerationDomain") == std::string::npos);
+  vtkNew<vtkChordaeGenerator> chordae;
+  chordae->SetPapillaryMuscle1(1.5, -2.0, -25.0);
+  chordae->SetMainChordGroupSize(4);
+  chordae->SetBranchFraction(0.25);
+  chordae->AutoPlacePapillaryMusclesOff();
+  std::ostringstream printed;
+  chordae->Print(printed);
+  const std::regex property(R"(<(Int|Double)VectorProperty name="([A-Za-z0-9]+)")");
+  int names = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), property);
+       it != std::sregex_iterator();
+       ++it, ++names)
+  {
+    CHECK(printed.str().find("  " + (*it)[2].str() + ": ") != std::string::npos);
+  }
+  CHECK(names == 6);
+  for (const char* value : { "PapillaryMuscle1: 1.5 -2 -25", "MainChordGroupSize: 4",
+                             "BranchFraction: 0.25", "AutoPlacePapillaryMuscles: 0",
+                             "ElementsPerChord: 6" })
+  {
+    CHECK(printed.str().find(value) != std::string::npos);
+  }
+}
+
 int main(int argc, char* argv[])
 {
   DataDir = argc > 1 ? argv[1] : "Data";
@@ -358,5 +391,6 @@ int main(int argc, char* argv[])
   TestTipsAndAutoPlacement();
   TestOtherResolution();
   TestBadInput();
+  TestPrintSelfCoversProxy();
   return mitraltest::Finish("TestChordaeGeneratorFilter");
 }
