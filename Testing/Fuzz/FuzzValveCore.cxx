@@ -18,6 +18,7 @@
 //   21-22 duplicated point (from, to)   23-28 papillary tips   29 extra points
 //   30... the coordinates, three values a point, then option and model mutations.
 #include "AbaqusDeck.h"
+#include "ChordaeBuilder.h"
 #include "ChordaeTopology.h"
 #include "DeckOptions.h"
 #include "FEModel.h"
@@ -147,97 +148,62 @@ struct ChordaeInput
   bool ManualTips = false;
 };
 
-/// The chordae of @p surface as vtkChordaeGenerator builds them; false when a step refused.
+/// The chordae of @p surface through mitral::AddChordae, the entry point vtkChordaeGenerator
+/// calls; false when it refused.
 bool AddChordae(const Shells& surface, ChordaeInput input, mitral::Chordae& chordae)
 {
-  std::map<std::pair<int, int>, int> edgeUse;
+  mitral::ChordaeInput mesh;
+  mesh.Nodes = surface.Nodes;
   for (const std::vector<int>& face : surface.Faces)
   {
-    for (std::size_t k = 0; k < face.size(); ++k)
-    {
-      const int a = face[k];
-      const int b = face[(k + 1) % face.size()];
-      if (surface.FreeEdge[static_cast<std::size_t>(a)] &&
-          surface.FreeEdge[static_cast<std::size_t>(b)])
-      {
-        ++edgeUse[{ std::min(a, b), std::max(a, b) }];
-      }
-    }
+    mesh.AddCell(face, true);
   }
-  std::vector<std::pair<int, int>> edges;
-  for (const auto& entry : edgeUse)
+  mesh.FreeEdge = surface.FreeEdge;
+  mesh.Annulus = surface.Annulus;
+  input.Parameters.AutoPlacePapillaryMuscles = !input.ManualTips;
+  mitral::ChordaeResult result = mitral::AddChordae(mesh, input.Parameters);
+  if (!result.Ok())
   {
-    if (entry.second == 1)
-    {
-      edges.push_back(entry.first);
-    }
-  }
-  std::vector<int> freeEdgeNodes;
-  std::vector<Point3> freeEdgePoints;
-  std::vector<Point3> annulusPoints;
-  for (std::size_t p = 0; p < surface.Nodes.size(); ++p)
-  {
-    if (surface.FreeEdge[p])
-    {
-      freeEdgeNodes.push_back(static_cast<int>(p));
-      freeEdgePoints.push_back(surface.Nodes[p]);
-    }
-    if (surface.Annulus[p])
-    {
-      annulusPoints.push_back(surface.Nodes[p]);
-    }
-  }
-  Point3 freeEdgeCentre = Point3::Zero();
-  for (const Point3& p : freeEdgePoints)
-  {
-    freeEdgeCentre += p / static_cast<double>(freeEdgePoints.size());
-  }
-  const mitral::ValveLandmarks landmarks = mitral::LandmarksFromMesh(
-    annulusPoints.size() >= 3 ? annulusPoints : freeEdgePoints, {}, freeEdgeCentre);
-  const std::vector<mitral::FreeEdgePiece> pieces = mitral::OrderFreeEdge(
-    freeEdgeNodes, edges, surface.Nodes, landmarks.Frame.Origin, landmarks.Frame.Z(),
-    landmarks.Frame.X());
-  std::size_t ordered = 0;
-  for (const mitral::FreeEdgePiece& piece : pieces)
-  {
-    Require(!piece.Nodes.empty(), "OrderFreeEdge returned an empty piece");
-    for (int id : piece.Nodes)
-    {
-      Require(id >= 0 && id < static_cast<int>(surface.Nodes.size()),
-              "OrderFreeEdge returned a node id out of range");
-    }
-    ordered += piece.Nodes.size();
-  }
-  Require(ordered == freeEdgeNodes.size(), "OrderFreeEdge lost or repeated free-edge nodes");
-  if (!input.ManualTips)
-  {
-    if (annulusPoints.size() < 3)
-    {
-      return false; // the filter refuses to place the tips
-    }
-    input.Parameters.PapillaryTips = mitral::EstimatePapillaryTips(landmarks, annulusPoints, freeEdgePoints);
-  }
-  std::string error;
-  if (!mitral::ValidateChordae(pieces, input.Parameters, &error))
-  {
-    Require(!error.empty(), "ValidateChordae failed without a message");
     return false;
   }
-  chordae = mitral::BuildChordae(surface.Nodes, pieces, input.Parameters);
-  const int total = static_cast<int>(surface.Nodes.size() + chordae.NewNodes.size());
+  for (const std::string& warning : result.Warnings)
+  {
+    Require(!warning.empty(), "AddChordae returned an empty warning");
+  }
+  // Nothing to replace on a fresh surface: every node and face is kept, in order.
+  Require(result.Nodes.size() == surface.Nodes.size() &&
+            result.KeptCells.size() == surface.Faces.size(),
+          "AddChordae dropped nodes or faces of a surface without chordae");
+  chordae = std::move(result.Chordae);
+  const std::size_t total = surface.Nodes.size() + chordae.NewNodes.size();
+  const auto inRange = [total](int id) { return id >= 0 && static_cast<std::size_t>(id) < total; };
+  // Every free-edge node receives exactly one chord: a main chord starts on it, a sub chord ends.
+  std::vector<int> served(surface.Nodes.size(), 0);
   for (const mitral::Chord& chord : chordae.Chords)
   {
     Require(chord.Nodes.size() == static_cast<std::size_t>(input.Parameters.ElementsPerChord) + 1,
             "a chord has the wrong number of nodes");
     for (int id : chord.Nodes)
     {
-      Require(id >= 0 && id < total, "a chord uses a node id out of range");
+      Require(inRange(id), "a chord uses a node id out of range");
     }
+    const int leaflet = chord.Main ? chord.Nodes.front() : chord.Nodes.back();
+    Require(static_cast<std::size_t>(leaflet) < surface.Nodes.size(),
+            "a chord does not end on a leaflet node");
+    ++served[static_cast<std::size_t>(leaflet)];
+  }
+  for (std::size_t p = 0; p < surface.Nodes.size(); ++p)
+  {
+    Require(served[p] == (surface.FreeEdge[p] ? 1 : 0),
+            "a free-edge node has no chord or several, or a chord ends off the free edge");
   }
   for (int tip : chordae.TipNodes)
   {
-    Require(tip >= 0 && tip < total, "a papillary tip id is out of range");
+    Require(inRange(tip), "a papillary tip id is out of range");
   }
+  Require(result.Elements.size() == chordae.Chords.size() *
+                                      static_cast<std::size_t>(input.Parameters.ElementsPerChord),
+          "AddChordae's truss elements do not match its chords");
   return true;
 }
 
