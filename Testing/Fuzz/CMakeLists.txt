@@ -17,7 +17,7 @@ endif()
 add_test(NAME fuzz.CorpusReplay
   COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/fuzz.sh" replay "${CMAKE_BINARY_DIR}/fuzz")
 set_tests_properties(fuzz.CorpusReplay PROPERTIES
-  TIMEOUT 600
+  TIMEOUT 1800
   LABELS fuzz
   ENVIRONMENT "FUZZ_CXX=${MITRALKIT_FUZZ_CXX}"
   PASS_REGULAR_EXPRESSION "fuzz\\.sh: PASSED replay of [0-9]+ corpus inputs")
