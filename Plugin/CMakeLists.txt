@@ -16,4 +16,15 @@ paraview_add_plugin(MitralKit
     "${MITRALKIT_XML_DIR}/ValveClosure.xml"
     "${MITRALKIT_XML_DIR}/EdgeToEdgeRepair.xml"
     "${MITRALKIT_XML_DIR}/Annuloplasty.xml"
-    "${MITRALKIT_XML_DIR}/ChordaeEdit.xml")
+    "${MITRALKIT_XML_DIR}/ChordaeEdit.xml"
+    "${MITRALKIT_XML_DIR}/PlanRepair.xml")
+
+# Plan Repair (XML/PlanRepair.xml) runs scripts/plan_repair.py, with the cohort.py it builds on,
+# from the mitralkit Python package (lib/python/mitralkit, three folders above the plugin), in
+# the build tree and installed.
+foreach(script plan_repair cohort)
+  configure_file("${PROJECT_SOURCE_DIR}/scripts/${script}.py"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/python/mitralkit/${script}.py" COPYONLY)
+  install(FILES "${PROJECT_SOURCE_DIR}/scripts/${script}.py"
+    DESTINATION "${CMAKE_INSTALL_LIBDIR}/python/mitralkit" COMPONENT python)
+endforeach()

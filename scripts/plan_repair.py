@@ -1,14 +1,19 @@
 """Repair planning: every candidate repair on one patient's valve, closed by ValveClosure and
 ranked by predicted closure.
 
-    pvbatch scripts/plan_repair.py VALVE.csv [--out DIR] [--resolution 120x15] [--no-plot]
+    python3 scripts/plan_repair.py VALVE.csv [--out DIR] [--workers 2] [--resolution 120x15] [--no-plot]
 
-(or pvpython, or /usr/bin/python3 with PYTHONPATH=build/lib/python). The candidates are `none`,
-resections of the valve's most prolapsing segment (quadrangular for a posterior one,
-triangular for an anterior one, at three widths), neochordae to it, a complete ring at the
-automatic size and one label size either side, an edge-to-edge stitch at A2-P2, and a
-resection or neochordae with the automatic ring. Each runs through cohort.py's procedures
-(PointCloudToLeaflet -> repair -> ChordaeGenerator -> repair -> ValveClosure at 120 mmHg).
+(or pvbatch, or pvpython; /usr/bin/python3 needs PYTHONPATH=build/lib/python). In the ParaView
+GUI the same planning is the filter Plan Repair (Filters > Mitral Valve), applied to the active
+source: a cloud reader, a leaflet or a valve with chordae. Both call plan().
+
+The valve is built once (PointCloudToLeaflet and ChordaeGenerator, or taken as given), then the
+candidates are closed on `--workers` processes sharing a claim-file queue (cohort.py's claim):
+`none`; resections of the segment whose free edge rises highest in the closed valve
+(quadrangular for a posterior one, triangular for an anterior one) at its preset width and at
+6 and 10 mm; neochordae to it; complete rings at the automatic size and the four nearest labels (2 mm steps, 24-40 mm);
+an edge-to-edge stitch at A2-P2; and the resection (preset and 6 mm), the neochordae and the
+stitch each with the automatic ring: 15 candidates. Each is closed by ValveClosure at 120 mmHg.
 
 Ranking (documented in the README, section "Repair planning"), best first:
 1. the free edge must not rise more than 2 mm above the least-squares annulus plane
@@ -26,23 +31,39 @@ A candidate whose closure did not converge ranks last.
 
 Writes DIR/plan.csv, DIR/plan.png (coaptation height and orifice per candidate; Debian's
 python3-matplotlib), DIR/plan.pvsm (a ParaView state opening the top three closed valves side
-by side) and the closed valves as DIR/<candidate>.vtu; prints the ranked table.
+by side, written by a separate process so that no proxy enters a running GUI session) and the
+closed valves as DIR/<candidate>.vtu; prints the ranked table and the time taken.
 """
 import argparse
 import csv
+import json
 import math
 import os
+import shutil
+import subprocess
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
-import cohort  # noqa: E402  (the procedure registry and one case)
+import cohort  # noqa: E402  (the procedure registry, the claim files, VTK messages)
 
 SEGMENTS = ("A1", "A2", "A3", "P1", "P2", "P3")
 GRADES = ((1.0, "none"), (20.0, "mild"), (40.0, "moderate"), (math.inf, "severe"))
 PROLAPSE_LIMIT = 2.0  # mm, free edge above the annulus plane
+RING_COUNT = 5  # ring labels tried: the automatic size and the nearest labels about it
+RING_LABELS = (24, 40)  # smallest and largest complete ring label (mm)
+RESECTION_WIDTHS = (6, 10)  # mm, beside the segment preset's own width
+POLL = 0.02  # s between looks at the queue
+# ValveClosure's pressure increments for the plan: 10 instead of its 20 cut a closure's work by
+# about a third and move the orifice and coaptation height by under 1 % on the samples, which
+# leaves the ranking of every sample as it is at 20 (docs/sections/plan-gui.md).
+LOAD_STEPS = 10
+
+
+def say(text):
+    print(text, flush=True)
 
 
 def grade(orifice):
@@ -91,48 +112,331 @@ def free_edge_height(mesh):
     return max(free_edge_heights(mesh).values(), default=math.nan)
 
 
-def candidates(most, auto_size):
-    """Candidate procedure names for a valve whose most prolapsing segment is @p most."""
+# ---------------------------------------------------------------------------------------------
+# The candidates.
+
+def ring_sizes(auto_size):
+    """The RING_COUNT labels (even mm) nearest the automatic size within the label range,
+    nearest first (the smaller of two equally near): 26 gives 26, 24, 28, 30, 32."""
+    labels = range(RING_LABELS[0], RING_LABELS[1] + 1, 2)
+    return sorted(labels, key=lambda size: (abs(size - auto_size), size))[:RING_COUNT]
+
+
+def first_candidates(auto_size):
+    """The candidates that do not depend on which segment prolapses: known before any closure.
+    The costliest (the stitches, which pull the free edges together) come first, so that the
+    last candidate to finish is a short one."""
+    return ["none", "edge-to-edge-A2P2+ring-auto", "edge-to-edge-A2P2"] + \
+        ["ring-%d" % size for size in ring_sizes(auto_size)]
+
+
+def segment_candidates(most):
+    """The candidates acting on the segment @p most, whose free edge rises highest."""
     technique = "quadrangular" if most.startswith("P") else "triangular"
-    names = ["none"]
-    names += ["%s-%s" % (technique, most)] + ["%s-%s-w%d" % (technique, most, w) for w in (6, 10)]
-    names += ["neochordae-%s" % most]
-    sizes = sorted({max(24, min(40, auto_size + d)) for d in (-2, 0, 2)})
-    names += ["ring-%d" % size for size in sizes]
-    names += ["edge-to-edge-A2P2"]
-    names += ["%s-%s+ring-auto" % (technique, most), "neochordae-%s+ring-auto" % most]
-    return names
+    resection = "%s-%s" % (technique, most)
+    neochordae = "neochordae-%s" % most
+    return ([resection + "+ring-auto", resection + "-w%d+ring-auto" % RESECTION_WIDTHS[0],
+             neochordae + "+ring-auto", resection] +
+            ["%s-w%d" % (resection, w) for w in RESECTION_WIDTHS] + [neochordae])
 
 
-class CaseArgs:
-    """What cohort.run_case needs of the command line, and a sink that keeps the closed valve."""
-
-    def __init__(self, out):
-        self.out = out
-        self.dialect = "Abaqus"
-        self.no_closure = False
-        self.closed = None
-
-    def closed_sink(self, mesh):
-        self.closed = mesh.NewInstance()
-        self.closed.DeepCopy(mesh)
+def candidates(most, auto_size):
+    """Every candidate procedure name for a valve whose most prolapsing segment is @p most."""
+    return first_candidates(auto_size) + segment_candidates(most)
 
 
-def run_candidate(filters, cloud, name, out, resolution):
-    """cohort's case; the closed valve is kept (OUT/<candidate>.vtu) with its free-edge height."""
-    case = CaseArgs(out)
-    row = cohort.guarded_case(filters, cloud, name, case, resolution)
-    if row.get("status") == cohort.DONE and case.closed is not None:
-        row["closed.FreeEdgeHeight"] = "%.6g" % free_edge_height(case.closed)
-        path = os.path.join(out, name + ".vtu")
-        from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
-        writer = vtkXMLUnstructuredGridWriter()
-        writer.SetFileName(path)
-        writer.SetInputData(case.closed)
-        writer.Write()
-        row["closed_valve"] = path
-    return row
+def most_prolapsing(mesh):
+    """The segment whose free edge rises highest in the closed valve (posterior on a tie)."""
+    heights = free_edge_heights(mesh)
+    most = max(SEGMENTS, key=lambda s: (heights.get(s, -math.inf), s.startswith("P")))
+    return most, heights.get(most, math.nan)
 
+
+# ---------------------------------------------------------------------------------------------
+# The valve, built once.
+
+class Valve:
+    """What every candidate starts from: `leaflet` (what leaflet procedures cut: the leaflet,
+    or the given valve with its chordae), `valve` (with chordae), `tips` (the papillary tips
+    ChordaeGenerator keeps after a resection, or None to place them automatically)."""
+
+    def __init__(self, kind, leaflet, valve, tips, name):
+        self.kind, self.leaflet, self.valve, self.tips, self.name = kind, leaflet, valve, tips, name
+
+
+def input_kind(data):
+    """'cloud', 'leaflet' or 'valve' (a leaflet with chordae) for a data object; None for
+    anything else."""
+    if data is None:
+        return None
+    if data.IsA("vtkTable"):
+        return "cloud"
+    if not data.IsA("vtkPointSet"):
+        return None
+    if data.GetNumberOfCells() == 0 or data.GetPointData().GetArray("NSET_FREE_EDGE") is None:
+        return "cloud"
+    cells = data.GetCellData()
+    for name in ("ELSET_CHORDAE_MAIN", "ELSET_CHORDAE_SUB"):
+        array = cells.GetArray(name)
+        if array is not None and array.GetRange(0)[1] > 0:
+            return "valve"
+    return "leaflet"
+
+
+def new_chordae(filters, messages, tips):
+    chordae = cohort.new_filter(filters, messages, "ChordaeGenerator")
+    if tips:
+        chordae.SetAutoPlacePapillaryMuscles(False)
+        chordae.SetPapillaryMuscle1(*tips[0])
+        chordae.SetPapillaryMuscle2(*tips[1])
+    return chordae
+
+
+def build_valve(filters, source, resolution):
+    """The Valve for @p source: a cloud file (CSV with an optional NAME.json sidecar) or a
+    data object (a cloud table or point set, a leaflet, a valve with chordae)."""
+    messages = cohort.Messages()
+    sidecar = {}
+    name = "valve"
+    if isinstance(source, str):
+        sidecar = cohort.read_sidecar(source)
+        name = os.path.splitext(os.path.basename(source))[0]
+        source = cohort.read_cloud(messages, source)
+    kind = input_kind(source)
+    if kind is None:
+        raise cohort.CaseError("the plan needs a point cloud, a leaflet or a valve with chordae, "
+                               "not a %s" % (source.GetClassName() if source else "missing input"))
+    tips = None
+    if "papillary_muscle_1" in sidecar:
+        tips = [[float(v) for v in sidecar[key]] for key in ("papillary_muscle_1", "papillary_muscle_2")]
+    if kind == "cloud":
+        leaflet = cohort.new_filter(filters, messages, "PointCloudToLeaflet")
+        leaflet.SetInputData(source)
+        if "columns" in sidecar:
+            leaflet.SetCircumferentialPoints(int(sidecar["columns"]))
+        leaflet.SetCircumferentialResolution(resolution[0])
+        leaflet.SetRadialResolution(resolution[1])
+        messages.update(leaflet, "PointCloudToLeaflet")
+        source = leaflet.GetOutput()
+        if source.GetNumberOfCells() == 0:
+            raise cohort.CaseError("PointCloudToLeaflet: no leaflet could be built from the cloud")
+    if kind == "valve":
+        found = [source.GetFieldData().GetArray(k) for k in ("PapillaryTip1", "PapillaryTip2")]
+        if all(a is not None and a.GetNumberOfTuples() for a in found):
+            tips = [list(a.GetTuple3(0)) for a in found]  # the valve's own tips, kept after a resection
+        return Valve(kind, source, source, tips, name)
+    chordae = new_chordae(filters, messages, tips)
+    chordae.SetInputData(source)
+    messages.update(chordae, "ChordaeGenerator")
+    return Valve(kind, source, chordae.GetOutput(), tips, name)
+
+
+def automatic_ring_size(filters, valve):
+    """The label Annuloplasty's AutoSize chooses for the valve (mm)."""
+    messages = cohort.Messages()
+    ring = cohort.new_filter(filters, messages, "Annuloplasty")
+    cohort.set_property(ring, "ring-auto", "RingType", "Complete")
+    cohort.set_property(ring, "ring-auto", "AutoSize", 1)
+    ring.SetInputData(valve.valve)
+    messages.update(ring, "Annuloplasty")
+    size = ring.GetOutput().GetFieldData().GetArray("RingSize")
+    return int(round(size.GetTuple1(0))) if size is not None else 30
+
+
+# ---------------------------------------------------------------------------------------------
+# One candidate.
+
+def producer(data):
+    from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+    source = vtkTrivialProducer()
+    source.SetOutput(data)
+    return source
+
+
+def table_rows(table, prefix, row):
+    for r in range(table.GetNumberOfRows()):
+        name = table.GetValueByName(r, "Measure").ToString()
+        if name != "SolveTime":
+            row[prefix + name] = "%.6g" % table.GetValueByName(r, "Value").ToDouble()
+
+
+def close_candidate(filters, valve, name, load_steps=LOAD_STEPS):
+    """(row, closed valve) of candidate @p name: its procedures through cohort's registry
+    (leaflet procedures, then ChordaeGenerator, then valve procedures), ValveMetrics and
+    ValveClosure at 120 mmHg in @p load_steps increments; a failure is a 'failed' row and no
+    valve."""
+    started = time.perf_counter()
+    row = {"valve": valve.name, "procedure": name}
+    try:
+        messages = cohort.Messages()
+        steps = cohort.parse_procedure(name, filters)
+        leaflet_steps = [s for s in steps if s[0] == "leaflet"]
+        source = producer(valve.leaflet if leaflet_steps else valve.valve)
+        for _, function, match in leaflet_steps:
+            algorithm = function(filters, messages, match)
+            if algorithm is not None:
+                algorithm.SetInputConnection(source.GetOutputPort(0))
+                messages.update(algorithm, match.group(0))
+                source = algorithm
+        if leaflet_steps:
+            chordae = new_chordae(filters, messages, valve.tips)
+            chordae.SetInputConnection(source.GetOutputPort(0))
+            messages.update(chordae, "ChordaeGenerator")
+            source = chordae
+        for _, function, match in [s for s in steps if s[0] == "valve"]:
+            algorithm = function(filters, messages, match)
+            algorithm.SetInputConnection(source.GetOutputPort(0))
+            messages.update(algorithm, match.group(0))
+            source = algorithm
+        if source.GetOutputDataObject(0).GetNumberOfCells() == 0:
+            raise cohort.CaseError("%s left no elements" % name)
+        metrics = cohort.new_filter(filters, messages, "ValveMetrics")
+        metrics.SetInputConnection(source.GetOutputPort(0))
+        messages.update(metrics, "ValveMetrics")
+        table_rows(metrics.GetOutput(), "", row)
+        built = time.perf_counter()
+        closure = cohort.new_filter(filters, messages, "ValveClosure")
+        closure.SetLoadSteps(int(load_steps))
+        closure.SetInputConnection(source.GetOutputPort(0))
+        messages.update(closure, "ValveClosure")
+        table_rows(closure.GetOutputDataObject(1), "closed.", row)
+        closed = closure.GetOutputDataObject(0)
+        row["closed.FreeEdgeHeight"] = "%.6g" % free_edge_height(closed)
+        row.update(status=cohort.DONE, error="", warnings=" ".join(messages.warnings),
+                   build_seconds="%.3f" % (built - started),
+                   closure_seconds="%.3f" % (time.perf_counter() - built))
+    except Exception as error:  # one candidate never stops the others
+        message = str(error) if isinstance(error, cohort.CaseError) else "%s: %s" % (
+            type(error).__name__, error)
+        row.update(status=cohort.FAILED, error=" ".join(message.split()))
+        closed = None
+    row["seconds"] = "%.3f" % (time.perf_counter() - started)
+    return row, closed
+
+
+# ---------------------------------------------------------------------------------------------
+# The queue: OUT/.plan holds the valve (valve.vtu, leaflet.vtu), the candidate list
+# (queue.json, complete once the intact valve's closure named the prolapsing segment), one
+# claim file and one row per candidate. Every worker process takes the next unclaimed one.
+
+def read_json(path):
+    with open(path) as handle:
+        return json.load(handle)
+
+
+def write_json(path, value):
+    cohort.write_atomic(path, json.dumps(value))
+
+
+def write_mesh(mesh, path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(mesh)
+    writer.SetDataModeToAppended()
+    writer.SetEncodeAppendedData(False)
+    writer.SetCompressorTypeToNone()
+    if not writer.Write():
+        raise OSError("could not write %s" % path)
+    return path
+
+
+def read_mesh(path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def as_unstructured(data):
+    if data.IsA("vtkUnstructuredGrid"):
+        return data
+    from vtkmodules.vtkFiltersCore import vtkAppendFilter
+    append = vtkAppendFilter()
+    append.SetInputData(data)
+    append.Update()
+    return append.GetOutput()
+
+
+def work(filters, folder, valve, out, load_steps, alive=lambda: True, progress=None, log=say,
+         label=0):
+    """Closes candidates from the queue in @p folder until it is complete and every one is
+    claimed; the process that closes `none` completes the queue."""
+    claims, rows = os.path.join(folder, "claims"), os.path.join(folder, "rows")
+    while alive():
+        queue = read_json(os.path.join(folder, "queue.json"))
+        name = next((n for n in queue["names"] if cohort.claim(claims, n)), None)
+        if name is None:
+            if queue["complete"]:
+                return
+            time.sleep(POLL)
+            continue
+        row, closed = close_candidate(filters, valve, name, load_steps)
+        row["worker"] = label
+        if closed is not None:
+            row["closed_valve"] = os.path.join(out, name + ".vtu")
+            write_mesh(closed, row["closed_valve"])
+        if name == "none":
+            names = queue["names"]
+            if closed is not None:
+                most, height = most_prolapsing(closed)
+                row["most_prolapsing"] = most
+                row["most_prolapsing_height"] = "%.4g" % height
+                names = names + [n for n in segment_candidates(most) if n not in names]
+            write_json(os.path.join(folder, "queue.json"), {"names": names, "complete": True})
+        write_json(os.path.join(rows, name + ".json"), row)
+        log("  [worker %d] %-30s %-6s %6s s  %s" % (label, name, row.get("status"), row.get("seconds"),
+                                                    row.get("error", "")[:100]))
+        if progress:
+            progress(name, row)
+
+
+def worker_main(folder, label):
+    """A helper process: waits for the valve, then works the queue while its parent lives."""
+    parent = os.getppid()
+    ready = os.path.join(folder, "ready.json")
+    while not os.path.exists(ready):
+        if os.getppid() != parent:
+            return 1
+        time.sleep(POLL)
+    setup = read_json(ready)
+    from mitralkit import MitralKitFilters as filters
+    tips = setup["tips"]
+    valve = Valve(setup["kind"], read_mesh(setup["leaflet"]), read_mesh(setup["valve"]), tips, setup["name"])
+    work(filters, folder, valve, setup["out"], setup["load_steps"],
+         alive=lambda: os.getppid() == parent, label=label)
+    return 0
+
+
+def worker_python():
+    """An interpreter that imports VTK and mitralkit: $MITRALKIT_PYTHON, this one when it is a
+    plain Python, else Debian's (pvpython and the GUI report their own binaries)."""
+    chosen = os.environ.get("MITRALKIT_PYTHON")
+    if chosen:
+        return chosen
+    if os.path.basename(sys.executable).startswith("python") and os.path.exists(sys.executable):
+        return sys.executable
+    for path in ("/usr/bin/python3", shutil.which("python3"), shutil.which("pvpython")):
+        if path and os.path.exists(path):
+            return path
+    raise cohort.CaseError("no Python interpreter found for the plan's worker processes; "
+                           "set MITRALKIT_PYTHON")
+
+
+def spawn(arguments):
+    """This script in a new process (`--worker` or `--write-state`), with mitralkit importable."""
+    import mitralkit
+    package_dir = os.path.dirname(os.path.dirname(os.path.abspath(mitralkit.__file__)))
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([package_dir, HERE] + [
+        p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
+    return subprocess.Popen([worker_python(), os.path.abspath(__file__)] + arguments, env=env,
+                            stdin=subprocess.DEVNULL)
+
+
+# ---------------------------------------------------------------------------------------------
+# Ranking and the outputs.
 
 def coaptation_height(row):
     """Mean coaptation height, 0 where the leaflets do not coapt (the table gives NaN)."""
@@ -163,18 +467,17 @@ def rank(rows):
     return ordered
 
 
-def write_state(ranked, path, count=3):
-    """A ParaView state (Python, .py, and .pvsm when paraview.simple is available) opening the
-    top closed valves side by side."""
-    top = [r for r in ranked if r.get("closed_valve")][:count]
-    script = os.path.splitext(path)[0] + "_state.py"
-    with open(script, "w") as handle:
+def write_state_script(top, path):
+    """The Python state opening the closed valves @p top [(name, file)] side by side
+    (pvpython, or the GUI's Python shell: exec(open(PATH).read())); run with a .pvsm path as
+    its argument it also saves that state."""
+    with open(path, "w") as handle:
         handle.write("# Opens the top %d closed valves of the plan side by side (pvpython or the\n"
                      "# ParaView GUI's Python shell: exec(open(PATH).read())).\n" % len(top))
         handle.write("from paraview.simple import *\nviews = []\nlayout = None\n")
-        for k, row in enumerate(top):
+        for k, (name, valve) in enumerate(top):
             handle.write("valve = XMLUnstructuredGridReader(registrationName=%r, FileName=[%r])\n"
-                         % ("%d %s" % (k + 1, row["procedure"]), row["closed_valve"]))
+                         % ("%d %s" % (k + 1, name), valve))
             handle.write("view = CreateView('RenderView') if views else GetActiveViewOrCreate('RenderView')\n")
             handle.write("if layout is None:\n    layout = GetLayout(view)\nelse:\n"
                          "    AssignViewToLayout(view=view, layout=layout, hint=0)\n")
@@ -185,18 +488,23 @@ def write_state(ranked, path, count=3):
         handle.write("if len(views) > 2:\n    AddCameraLink(views[0], views[2], 'link13')\n")
         handle.write("import sys\nif len(sys.argv) > 1 and sys.argv[1].endswith('.pvsm'):\n"
                      "    SaveState(sys.argv[1])\n")
-    try:
-        import paraview.simple  # noqa: F401  (under pvbatch/pvpython: also the .pvsm)
-        namespace = {"__name__": "plan_state"}
-        saved = sys.argv
-        sys.argv = [script, path]
-        try:
-            exec(compile(open(script).read(), script, "exec"), namespace)
-        finally:
-            sys.argv = saved
-        return path
-    except ImportError:
-        return script
+    return path
+
+
+def state_main(folder):
+    """The state writer: imports paraview.simple while the candidates close, then runs the
+    state script the plan leaves in @p folder/state.json."""
+    parent = os.getppid()
+    import paraview.simple  # noqa: F401  (the slow part, overlapped with the closures)
+    request = os.path.join(folder, "state.json")
+    while not os.path.exists(request):
+        if os.getppid() != parent:
+            return 1
+        time.sleep(POLL)
+    script, pvsm = read_json(request)
+    sys.argv = [script, pvsm]
+    exec(compile(open(script).read(), script, "exec"), {"__name__": "plan_state"})
+    return 0 if os.path.exists(pvsm) else 1
 
 
 def write_plot(ranked, path):
@@ -223,75 +531,251 @@ def write_plot(ranked, path):
 COLUMNS = ["rank", "procedure", "status", "grade", "prolapse", "closed.RegurgitantOrificeArea",
            "closed.CoaptationHeightMean", "closed.CoaptationArea", "closed.FreeEdgeHeight",
            "closed.BillowHeight", "removed_area", "closed.MaxMembraneStress", "closed.Converged",
-           "RingSize", "seconds", "error"]
+           "RingSize", "seconds", "closure_seconds", "error"]
 
+
+def print_table(ranked, log):
+    log("\n%4s  %-30s %-13s %-8s %10s %10s %9s %9s %7s" % (
+        "rank", "candidate", "grade", "prolapse", "ROA mm2", "coapt. mm", "edge mm", "removed", "s"))
+    for row in ranked:
+        log("%4d  %-30s %-13s %-8s %10.2f %10.2f %9.2f %9.1f %7.1f" % (
+            row["rank"], row["procedure"], row["grade"], row["prolapse"],
+            number(row, "closed.RegurgitantOrificeArea"), number(row, "closed.CoaptationHeightMean"),
+            number(row, "closed.FreeEdgeHeight"), number(row, "removed_area", 0.0),
+            number(row, "seconds")))
+
+
+# ---------------------------------------------------------------------------------------------
+# The plan: what the command line and the GUI's Plan Repair both run.
+
+class PlanError(Exception):
+    """The plan could not be made (the valve itself cannot be built or closed)."""
+
+
+def plan(source, out, workers=2, resolution=(120, 15), plot=True, state=True, log=say,
+         progress=None, load_steps=LOAD_STEPS):
+    """Every candidate repair of @p source (a cloud CSV path, or a cloud table or point set, a
+    leaflet, a valve with chordae) closed on @p workers processes and ranked. Writes @p out's
+    plan.csv (and plan.png, plan.pvsm on request) and returns a dict: ranked (rows, best
+    first), seconds, timings (valve, closures, outputs), most (the prolapsing segment),
+    ring (the automatic size), workers, files."""
+    started = time.perf_counter()
+    from mitralkit import MitralKitFilters as filters
+    out = os.path.abspath(out)
+    folder = os.path.join(out, ".plan")
+    shutil.rmtree(folder, ignore_errors=True)
+    for sub in ("claims", "rows"):
+        os.makedirs(os.path.join(folder, sub))
+    workers = max(1, int(workers))
+    helpers = [spawn(["--worker", folder, str(k)]) for k in range(1, workers)]
+    writer = spawn(["--write-state", folder]) if state else None
+    done = []
+    try:
+        valve = build_valve(filters, source, resolution)
+        ring = automatic_ring_size(filters, valve)
+        names = first_candidates(ring)
+        write_json(os.path.join(folder, "queue.json"), {"names": names, "complete": False})
+        setup = {"kind": valve.kind, "name": valve.name, "tips": valve.tips, "out": out,
+                 "load_steps": load_steps,
+                 "leaflet": write_mesh(as_unstructured(valve.leaflet), os.path.join(folder, "leaflet.vtu")),
+                 "valve": write_mesh(as_unstructured(valve.valve), os.path.join(folder, "valve.vtu"))}
+        write_json(os.path.join(folder, "ready.json"), setup)
+        built = time.perf_counter()
+        log("plan_repair: %s (%s) built in %.1f s; automatic ring %d mm; %d worker process(es)"
+            % (valve.name, valve.kind, built - started, ring, workers))
+
+        def report(name, row):
+            done.append(name)
+            if progress:
+                progress(len(os.listdir(os.path.join(folder, "rows"))), row)
+
+        work(filters, folder, valve, out, load_steps, progress=report, log=log)
+        rows = collect(folder, helpers)
+        for helper in helpers:
+            helper.wait(timeout=60)
+    except BaseException:  # no helper is left waiting for a valve that will not come
+        for process in helpers + ([writer] if writer else []):
+            if process.poll() is None:
+                process.kill()
+                process.wait()
+        raise
+    closed = time.perf_counter()
+    by_name = {row["procedure"]: row for row in rows}
+    none = by_name.get("none", {})
+    if none.get("status") != cohort.DONE:
+        if writer:
+            writer.kill()
+        raise PlanError("the valve itself could not be closed: %s" % none.get("error", "no row"))
+    log("plan_repair: the free edge rises highest at %s (%s mm above the annulus plane)" % (
+        none.get("most_prolapsing"), none.get("most_prolapsing_height")))
+    ranked = rank(rows)
+    files = {"csv": os.path.join(out, "plan.csv")}
+    with open(files["csv"], "w", newline="") as handle:
+        table = csv.DictWriter(handle, fieldnames=COLUMNS, extrasaction="ignore")
+        table.writeheader()
+        table.writerows(ranked)
+    if plot:
+        files["plot"] = os.path.join(out, "plan.png")
+        write_plot(ranked, files["plot"])
+    if writer:
+        top = [(r["procedure"], r["closed_valve"]) for r in ranked if r.get("closed_valve")][:3]
+        script = write_state_script(top, os.path.join(out, "plan_state.py"))
+        pvsm = os.path.join(out, "plan.pvsm")
+        write_json(os.path.join(folder, "state.json"), [script, pvsm])
+        files["state_script"] = script
+        try:
+            if writer.wait(timeout=120) == 0:
+                files["state"] = pvsm
+        except subprocess.TimeoutExpired:
+            writer.kill()
+    finished = time.perf_counter()
+    return {"ranked": ranked, "seconds": finished - started, "workers": workers, "ring": ring,
+            "most": none.get("most_prolapsing"), "files": files,
+            "timings": {"valve": built - started, "closures": closed - built,
+                        "outputs": finished - closed,
+                        "candidate_seconds": sum(number(r, "seconds", 0.0) for r in rows)}}
+
+
+def collect(folder, helpers):
+    """Every candidate's row once the queue is complete; a candidate claimed by a helper that
+    ended without its row becomes a failed row."""
+    rows_dir = os.path.join(folder, "rows")
+    while True:
+        queue = read_json(os.path.join(folder, "queue.json"))
+        missing = [n for n in queue["names"] if not os.path.exists(os.path.join(rows_dir, n + ".json"))]
+        if queue["complete"] and not missing:
+            return [read_json(os.path.join(rows_dir, n + ".json")) for n in queue["names"]]
+        if all(h.poll() is not None for h in helpers):
+            codes = ", ".join(str(h.returncode) for h in helpers)
+            for name in missing:
+                write_json(os.path.join(rows_dir, name + ".json"), {
+                    "procedure": name, "status": cohort.FAILED, "seconds": "0",
+                    "error": "its worker process ended (exit status %s) before closing it" % codes})
+            if not queue["complete"]:
+                write_json(os.path.join(folder, "queue.json"), {"names": queue["names"], "complete": True})
+            continue
+        time.sleep(POLL)
+
+
+# ---------------------------------------------------------------------------------------------
+# Plan Repair in the GUI: the script of its Programmable Filter proxy (XML/PlanRepair.xml).
+
+TABLE_COLUMNS = [("rank", "int"), ("procedure", "str"), ("grade", "str"), ("prolapse", "str"),
+                 ("closed.RegurgitantOrificeArea", "float"), ("closed.CoaptationHeightMean", "float"),
+                 ("closed.FreeEdgeHeight", "float"), ("removed_area", "float"),
+                 ("closed.MaxMembraneStress", "float"), ("closed.Converged", "float"),
+                 ("RingSize", "float"), ("status", "str"), ("error", "str"), ("seconds", "float")]
+
+
+def default_folder():
+    return os.path.join(os.path.expanduser("~"), "MitralKitPlans",
+                        time.strftime("plan-%Y%m%d-%H%M%S"))
+
+
+def ranking_table(result, table):
+    """Fills the vtkTable @p table with the ranked candidates (one row each, best first) and
+    field data PlanFolder, PlanSeconds, AutomaticRingSize, ProlapsingSegment."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkStringArray
+    kinds = {"int": vtkIntArray, "float": vtkDoubleArray, "str": vtkStringArray}
+    for name, kind in TABLE_COLUMNS:
+        column = kinds[kind]()
+        column.SetName(name.replace("closed.", ""))
+        for row in result["ranked"]:
+            value = row.get(name, "")
+            if kind == "int":
+                column.InsertNextValue(int(value))
+            elif kind == "float":
+                column.InsertNextValue(number(row, name))
+            else:
+                column.InsertNextValue(str(value))
+        table.AddColumn(column)
+    fields = table.GetFieldData()
+    for name, value in (("PlanFolder", os.path.dirname(result["files"]["csv"])),
+                        ("ProlapsingSegment", result["most"] or "")):
+        array = vtkStringArray()
+        array.SetName(name)
+        array.InsertNextValue(value)
+        fields.AddArray(array)
+    for name, value in (("PlanSeconds", result["seconds"]), ("AutomaticRingSize", result["ring"]),
+                        ("PlanWorkers", result["workers"])):
+        array = vtkDoubleArray()
+        array.SetName(name)
+        array.InsertNextValue(value)
+        fields.AddArray(array)
+    return table
+
+
+def plan_filter(algorithm, workers=2, resolution=(120, 15), out=""):
+    """Plan Repair's RequestData: plans the filter's input and fills its output table."""
+    data = algorithm.GetInputDataObject(0, 0)
+    total = len(candidates("P2", 30))
+
+    def progress(count, _row):
+        algorithm.UpdateProgress(min(0.99, count / float(total)))
+
+    table = algorithm.GetOutputDataObject(0)
+    table.Initialize()
+    try:
+        result = plan(data, out or default_folder(), workers=workers, resolution=resolution,
+                      progress=progress)
+    except (PlanError, cohort.CaseError) as error:  # the reason, and an empty table
+        from vtkmodules.vtkCommonCore import vtkOutputWindow
+        vtkOutputWindow.GetInstance().DisplayErrorText("Plan Repair: %s" % error)
+        return None
+    ranking_table(result, table)
+    best = result["ranked"][0]
+    print("Plan Repair: %d candidates in %.0f s on %d workers; best %s; plan in %s" % (
+        len(result["ranked"]), result["seconds"], result["workers"], best["procedure"],
+        result["files"]["csv"]))
+    return result
+
+
+# ---------------------------------------------------------------------------------------------
 
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--worker":
+        return worker_main(sys.argv[2], int(sys.argv[3]))
+    if len(sys.argv) == 3 and sys.argv[1] == "--write-state":
+        return state_main(sys.argv[2])
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("valve", help="the ordered point cloud (CSV x,y,z; a NAME.json sidecar is read)")
     parser.add_argument("--out", default=None, help="output folder (default: plan_<valve>)")
+    parser.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1),
+                        help="processes closing candidates (default: 2, or 1 on one core)")
     parser.add_argument("--resolution", default="120x15", help="leaflet mesh, columns x rows")
     parser.add_argument("--no-plot", action="store_true", help="do not draw plan.png")
+    parser.add_argument("--load-steps", type=int, default=LOAD_STEPS,
+                        help="ValveClosure's pressure increments (default %d)" % LOAD_STEPS)
     args = parser.parse_args()
     cloud = os.path.abspath(args.valve)
     name = os.path.splitext(os.path.basename(cloud))[0]
     out = os.path.abspath(args.out or "plan_" + name)
     os.makedirs(out, exist_ok=True)
     resolution = tuple(int(v) for v in args.resolution.lower().split("x"))
-    from mitralkit import MitralKitFilters as filters
-    started = time.perf_counter()
-
-    # The valve as it is: its most prolapsing segment and the ring size AutoSize would choose.
-    rows = [run_candidate(filters, cloud, "none", out, resolution)]
-    if rows[0].get("status") != cohort.DONE:
-        print("plan_repair: the valve itself could not be closed: %s" % rows[0].get("error"))
-        return 1
-    # The segment whose free edge rises highest in the closed valve (its body may billow).
-    case = CaseArgs(out)
-    cohort.guarded_case(filters, cloud, "none", case, resolution)
-    heights = free_edge_heights(case.closed) if case.closed is not None else {}
-    most = max(SEGMENTS, key=lambda s: (heights.get(s, -math.inf), s.startswith("P")))
-    sizing_args = CaseArgs(out)
-    sizing_args.no_closure = True  # only the size AutoSize chooses
-    sizing = cohort.guarded_case(filters, cloud, "ring-auto", sizing_args, resolution)
-    auto_size = int(round(number(sizing, "RingSize", 30.0)))
-    print("plan_repair: %s: the free edge rises highest at %s (%.2f mm above the annulus plane), "
-          "automatic ring %d mm" % (name, most, heights.get(most, math.nan), auto_size))
-    for candidate in candidates(most, auto_size)[1:]:
-        row = run_candidate(filters, cloud, candidate, out, resolution)
-        rows.append(row)
-        print("  %-28s %s %s" % (candidate, row.get("status"), row.get("error", "")[:120]), flush=True)
-
-    ranked = rank(rows)
-    with open(os.path.join(out, "plan.csv"), "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS, extrasaction="ignore")
-        writer.writeheader()
-        writer.writerows(ranked)
-    print("\n%4s  %-28s %-13s %-8s %10s %10s %9s %9s" % (
-        "rank", "candidate", "grade", "prolapse", "ROA mm2", "coapt. mm", "edge mm", "removed"))
-    for row in ranked:
-        print("%4d  %-28s %-13s %-8s %10.2f %10.2f %9.2f %9.1f" % (
-            row["rank"], row["procedure"], row["grade"], row["prolapse"],
-            number(row, "closed.RegurgitantOrificeArea"), number(row, "closed.CoaptationHeightMean"),
-            number(row, "closed.FreeEdgeHeight"), number(row, "removed_area", 0.0)))
     try:
-        state = write_state(ranked, os.path.join(out, "plan.pvsm"))
-    except Exception as error:  # the table and CSV stand without the state
-        state = "no state (%s)" % error
-    if not args.no_plot:
-        write_plot(ranked, os.path.join(out, "plan.png"))
-    print("\nplan_repair: %d candidates in %.0f s; %s, %s%s" % (
-        len(ranked), time.perf_counter() - started, os.path.join(out, "plan.csv"), state,
-        "" if args.no_plot else ", " + os.path.join(out, "plan.png")))
+        result = plan(cloud, out, workers=args.workers, resolution=resolution, plot=not args.no_plot,
+                      load_steps=args.load_steps)
+    except (PlanError, cohort.CaseError) as error:
+        print("plan_repair: %s: %s" % (name, error))
+        return 1
+    print_table(result["ranked"], print)
+    files = result["files"]
+    t = result["timings"]
+    print("\nplan_repair: %d candidates in %.1f s on %d worker process(es) (valve %.1f s, closures "
+          "%.1f s wall / %.1f s of candidate time, outputs %.1f s); %s" % (
+              len(result["ranked"]), result["seconds"], result["workers"], t["valve"], t["closures"],
+              t["candidate_seconds"], t["outputs"],
+              ", ".join(files[k] for k in ("csv", "state", "plot") if k in files)))
     return 0
 
 
 if __name__ == "__main__":
     try:
         status = main()
-    except Exception as error:  # a clear message, never a hang under MPI
+    except Exception as error:  # a clear message, never a hang
         import traceback
         traceback.print_exc()
         print("plan_repair: failed: %s" % error)
         status = 1
+    sys.stdout.flush()
     sys.exit(status)

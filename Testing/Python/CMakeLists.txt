@@ -237,3 +237,21 @@ foreach(case p2_prolapse dilated_annulus normal_valve)
     TIMEOUT 900)
   set_tests_properties(plan.${case} PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
 endforeach()
+
+# Plan Repair, the filter the GUI offers, in pvpython with only the plugin loaded (it finds its
+# Python package from the plugin's folder): on an active leaflet (the P2 promise), the cloud
+# reader and a valve with chordae (the same closures), and a sphere (an error, an empty table).
+set(plan_filter_out "${CMAKE_CURRENT_BINARY_DIR}/plan_filter")
+mitral_python_test(plan.Filter
+  COMMAND "${PVPYTHON}" "${here}/TestPlanRepairFilter.py" "${plan_filter_out}"
+  TIMEOUT 900)
+# The same filter in the real GUI under Xvfb, applied to the active cloud reader.
+set(plan_marker "${CMAKE_CURRENT_BINARY_DIR}/gui_plan.ok")
+set(plan_shot "${CMAKE_CURRENT_BINARY_DIR}/gui_plan_screen.png")
+mitral_python_test(plan.Gui
+  COMMAND sh -c "${XVFB_RUN} -a -n $(($$ % 500 + 100)) -s '-screen 0 1600x1000x24' sh '${here}/gui_session.sh' '${PARAVIEW_GUI}' '${here}/TestGuiPlanRepair.py' '${plan_marker}' '${plan_shot}' 300 && '${PVPYTHON}' '${here}/CheckScreenshot.py' '${plan_shot}' '${plan_marker}.png'"
+  ENV "PV_PLUGIN_PATH=${MITRALKIT_PLUGIN_DIR}" "MITRALKIT_GUI_MARKER=${plan_marker}"
+      "MITRALKIT_IMPORT=${IMAGEMAGICK_IMPORT}"
+  TIMEOUT 420)
+set_tests_properties(plan.Gui PROPERTIES RESOURCE_LOCK xserver)
+mitral_requires(plan.Gui xvfb-run paraview import)
