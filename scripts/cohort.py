@@ -307,7 +307,9 @@ def run_case(filters, cloud_path, procedure_name, args, resolution):
     writer.SetInputConnection(source.GetOutputPort(0))
     writer.SetFileName(deck)
     writer.SetDialect(1 if args.dialect == "CalculiX" else 0)
+    written = time.perf_counter()
     writer.Write()
+    row["_deck_seconds"] = time.perf_counter() - written
     messages.check("AbaqusWriter")
     if writer.GetErrorCode():
         raise CaseError("AbaqusWriter: the deck %s could not be written" % deck)
@@ -437,6 +439,36 @@ def write_csv(out, rows):
     return path
 
 
+def process_age():
+    """Seconds since this process started (Linux /proc), or None elsewhere: what pvbatch's own
+    start-up and the imports cost before the cohort's first case."""
+    try:
+        with open("/proc/self/stat") as handle:
+            started = float(handle.read().rsplit(")", 1)[1].split()[19]) / os.sysconf("SC_CLK_TCK")
+        with open("/proc/uptime") as handle:
+            return float(handle.read().split()[0]) - started
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def costliest_first(cases, previous):
+    """The cases in the order the queue hands them out: longest first, so that the last case
+    to finish (which every other rank waits for) is a short one. A case's cost is its time in
+    an earlier run of this folder where known, else estimated from its procedure (each chained
+    repair and each resection adds a closure's worth of work) and its cloud's size."""
+    def cost(case):
+        cloud, procedure_name = case
+        known = previous.get((os.path.splitext(os.path.basename(cloud))[0], procedure_name), {})
+        try:
+            return (0, -float(known["seconds"]))
+        except (KeyError, TypeError, ValueError):
+            parts = procedure_name.split("+")
+            weight = len([p for p in parts if p != "none"]) + sum(
+                1 for p in parts if p.startswith(("quadrangular", "triangular", "edge-to-edge")))
+            return (1, -weight, -os.path.getsize(cloud) if os.path.exists(cloud) else 0)
+    return sorted(cases, key=cost)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--clouds", required=True, help="folder of ordered point clouds (*.csv)")
@@ -466,9 +498,12 @@ def main():
             if not any(entry[0].match(part) for entry in REGISTRY):
                 parser.error("unknown procedure %r in --procedures (known: %s; chain them with '+')"
                              % (part, "; ".join(entry[3] for entry in REGISTRY)))
+    imported = time.perf_counter()
     from mitralkit import MitralKitFilters as filters
+    imported = time.perf_counter() - imported
 
     rank, ranks, comm = controller()
+    startup = process_age()
     started = time.perf_counter()
     clouds = sorted(glob.glob(os.path.join(args.clouds, "*.csv")))
     if not clouds:
@@ -478,15 +513,18 @@ def main():
     run = run_name(args, rank, ranks, comm)
     claims = os.path.join(args.out, ".claims", run)
     os.makedirs(claims, exist_ok=True)
+    previous = read_rows(args.out)
     done_before = set() if args.force else {
-        key for key, row in read_rows(args.out).items() if row.get("status") == DONE}
+        key for key, row in previous.items() if row.get("status") == DONE}
     if rank == 0:
         print("cohort: %d cases (%d valves x %d procedures), %d done before%s, on %d rank(s); run %s"
               % (len(cases), len(clouds), len(procedures), len(done_before & {
                   (os.path.splitext(os.path.basename(c))[0], p) for c, p in cases}),
                  " (--force: all run again)" if args.force else "", ranks, run), flush=True)
 
-    for k, (cloud, procedure_name) in enumerate(cases):
+    queued = time.perf_counter()
+    busy = decks = 0.0
+    for k, (cloud, procedure_name) in enumerate(costliest_first(cases, previous)):
         valve = os.path.splitext(os.path.basename(cloud))[0]
         if (valve, procedure_name) in done_before:
             continue
@@ -495,13 +533,18 @@ def main():
             continue
         row = guarded_case(filters, cloud, procedure_name, args, resolution)
         row["_run"], row["_rank"] = run, rank
+        busy += float(row["seconds"])
+        decks += row.get("_deck_seconds", 0.0)
         write_atomic(os.path.join(args.out, ".rows", key + ".json"), json.dumps(row))
         print("cohort: [rank %d] case %d/%d %s %s: %s in %s s%s" % (
             rank, k + 1, len(cases), valve, procedure_name, row["status"], row["seconds"],
             (" -- " + row["error"]) if row["status"] == FAILED else ""), flush=True)
 
+    finished = time.perf_counter()
     if comm:
         comm.Barrier()
+    waited = time.perf_counter() - finished
+    merged = time.perf_counter()
     rows = read_rows(args.out)
     mine = [rows.get((os.path.splitext(os.path.basename(c))[0], p)) for c, p in cases]
     ran = [row for row in mine if row is not None and row.get("_run") == run]
@@ -509,6 +552,7 @@ def main():
     pending = sum(1 for row in mine if row is None)
     if rank == 0:
         path = write_csv(args.out, rows)
+        merged = time.perf_counter() - merged
         seconds = [float(row["seconds"]) for row in ran]
         timing = ("%.2f s per case (min %.2f, max %.2f)" % (
             sum(seconds) / len(seconds), min(seconds), max(seconds))) if seconds else "no case run"
@@ -523,6 +567,15 @@ def main():
             print("cohort: failed: %s %s -- %s" % (row["valve"], row["procedure"], row["error"]), flush=True)
         if failed:
             print("cohort: %d of %d cases failed" % (len(failed), len(cases)), flush=True)
+    # Where the wall-clock time went on this rank: what no number of ranks divides (start-up,
+    # set-up, waiting for the last case elsewhere, the merge) beside the cases themselves.
+    print("cohort: [rank %d] timing: start-up %s s (from the process's start; mitralkit import "
+          "%.2f s), set-up %.2f s, cases %.2f s (decks %.2f s) + queue %.2f s, waiting at the end "
+          "%.2f s%s" % (
+              rank, "%.2f" % startup if startup is not None else "?", imported, queued - started,
+              busy, decks,
+              finished - queued - busy, waited,
+              ", merge %.2f s" % merged if rank == 0 else ""), flush=True)
     if comm:
         comm.Barrier()
     return 1 if failed else 0

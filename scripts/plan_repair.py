@@ -265,7 +265,7 @@ def close_candidate(filters, valve, name, load_steps=LOAD_STEPS):
     (leaflet procedures, then ChordaeGenerator, then valve procedures), ValveMetrics and
     ValveClosure at 120 mmHg in @p load_steps increments; a failure is a 'failed' row and no
     valve."""
-    started = time.perf_counter()
+    started, cpu = time.perf_counter(), time.process_time()
     row = {"valve": valve.name, "procedure": name}
     try:
         messages = cohort.Messages()
@@ -311,6 +311,7 @@ def close_candidate(filters, valve, name, load_steps=LOAD_STEPS):
         row.update(status=cohort.FAILED, error=" ".join(message.split()))
         closed = None
     row["seconds"] = "%.3f" % (time.perf_counter() - started)
+    row["cpu_seconds"] = "%.3f" % (time.process_time() - cpu)
     return row, closed
 
 
@@ -392,9 +393,21 @@ def work(filters, folder, valve, out, load_steps, alive=lambda: True, progress=N
             progress(name, row)
 
 
+def end_with_parent():
+    """On Linux, this process gets SIGTERM when its parent ends (a closed GUI, a killed plan),
+    so that no helper closes candidates nobody waits for."""
+    try:
+        import ctypes
+        import signal
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 def worker_main(folder, label):
     """A helper process: waits for the valve, then works the queue while its parent lives."""
     parent = os.getppid()
+    end_with_parent()
     ready = os.path.join(folder, "ready.json")
     while not os.path.exists(ready):
         if os.getppid() != parent:
@@ -495,6 +508,7 @@ def state_main(folder):
     """The state writer: imports paraview.simple while the candidates close, then runs the
     state script the plan leaves in @p folder/state.json."""
     parent = os.getppid()
+    end_with_parent()
     import paraview.simple  # noqa: F401  (the slow part, overlapped with the closures)
     request = os.path.join(folder, "state.json")
     while not os.path.exists(request):
@@ -629,11 +643,15 @@ def plan(source, out, workers=2, resolution=(120, 15), plot=True, state=True, lo
         except subprocess.TimeoutExpired:
             writer.kill()
     finished = time.perf_counter()
+    cpu = {}
+    for row in rows:
+        cpu[row.get("worker", 0)] = cpu.get(row.get("worker", 0), 0.0) + number(row, "cpu_seconds", 0.0)
     return {"ranked": ranked, "seconds": finished - started, "workers": workers, "ring": ring,
             "most": none.get("most_prolapsing"), "files": files,
             "timings": {"valve": built - started, "closures": closed - built,
                         "outputs": finished - closed,
-                        "candidate_seconds": sum(number(r, "seconds", 0.0) for r in rows)}}
+                        "candidate_seconds": sum(number(r, "seconds", 0.0) for r in rows),
+                        "worker_cpu": [cpu[k] for k in sorted(cpu)]}}
 
 
 def collect(folder, helpers):
@@ -766,7 +784,18 @@ def main():
               len(result["ranked"]), result["seconds"], result["workers"], t["valve"], t["closures"],
               t["candidate_seconds"], t["outputs"],
               ", ".join(files[k] for k in ("csv", "state", "plot") if k in files)))
+    print("plan_repair: processor time of the closures per worker: %s s (the wall-clock time on "
+          "free cores is about the largest, plus the valve and the outputs); load average %s" % (
+              ", ".join("%.1f" % c for c in t["worker_cpu"]), load_average()))
     return 0
+
+
+def load_average():
+    try:
+        with open("/proc/loadavg") as handle:
+            return handle.read().split()[0]
+    except OSError:
+        return "?"
 
 
 if __name__ == "__main__":

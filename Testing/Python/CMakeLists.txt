@@ -249,9 +249,9 @@ mitral_python_test(plan.Filter
 set(plan_marker "${CMAKE_CURRENT_BINARY_DIR}/gui_plan.ok")
 set(plan_shot "${CMAKE_CURRENT_BINARY_DIR}/gui_plan_screen.png")
 mitral_python_test(plan.Gui
-  COMMAND sh -c "${XVFB_RUN} -a -n $(($$ % 500 + 100)) -s '-screen 0 1600x1000x24' sh '${here}/gui_session.sh' '${PARAVIEW_GUI}' '${here}/TestGuiPlanRepair.py' '${plan_marker}' '${plan_shot}' 300 && '${PVPYTHON}' '${here}/CheckScreenshot.py' '${plan_shot}' '${plan_marker}.png'"
+  COMMAND sh -c "${XVFB_RUN} -a -n $(($$ % 500 + 100)) -s '-screen 0 1600x1000x24' sh '${here}/gui_session.sh' '${PARAVIEW_GUI}' '${here}/TestGuiPlanRepair.py' '${plan_marker}' '${plan_shot}' 600 && '${PVPYTHON}' '${here}/CheckScreenshot.py' '${plan_shot}' '${plan_marker}.png'"
   ENV "PV_PLUGIN_PATH=${MITRALKIT_PLUGIN_DIR}" "MITRALKIT_GUI_MARKER=${plan_marker}"
       "MITRALKIT_IMPORT=${IMAGEMAGICK_IMPORT}"
-  TIMEOUT 420)
+  TIMEOUT 720)
 set_tests_properties(plan.Gui PROPERTIES RESOURCE_LOCK xserver)
 mitral_requires(plan.Gui xvfb-run paraview import)

@@ -35,7 +35,8 @@ def main():
     ranks = [table.GetColumnByName("rank").GetValue(r) for r in range(rows)]
     check(ranks == list(range(1, rows + 1)), "ranks %s" % ranks)
     none = procedures.index("none")
-    ring = min(k for k, p in enumerate(procedures) if p.startswith("ring-") or "+ring" in p)
+    # The first ring in rank order (next(): the GUI's script namespace shadows min and max).
+    ring = next(k for k, p in enumerate(procedures) if p.startswith("ring-") or "+ring" in p)
     check(ring < none, "the best ring ranks %d, no repair %d" % (ring + 1, none + 1))
     check(os.path.getsize(os.path.join(folder, "plan.csv")) > 500, "no plan.csv in %s" % folder)
     seconds = table.GetFieldData().GetArray("PlanSeconds").GetValue(0)

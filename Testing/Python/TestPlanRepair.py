@@ -2,12 +2,14 @@
 plot and the state written, and the planning promise for that valve checked:
 - p2_prolapse: a P2 repair (resection or neochordae) ranks above no repair;
 - dilated_annulus: a ring ranks above no repair;
-- normal_valve: no repair never ranks below a repair that removes tissue.
+- normal_valve: no repair never ranks below a repair that removes tissue;
+and the time it took (printed by plan_repair.py) is reported.
 
     /usr/bin/python3 TestPlanRepair.py PYTHON SCRIPT VALVE.csv OUT
 """
 import csv
 import os
+import re
 import subprocess
 import sys
 
@@ -21,7 +23,11 @@ def main():
     assert run.returncode == 0, "plan_repair exited with %d" % run.returncode
     with open(os.path.join(out, "plan.csv")) as handle:
         rows = list(csv.DictReader(handle))
-    assert len(rows) >= 10, "only %d candidates" % len(rows)
+    assert len(rows) == 15, "%d candidates, expected 15" % len(rows)
+    timed = re.search(r"plan_repair: 15 candidates in ([0-9.]+) s on (\d+) worker", run.stdout)
+    assert timed, "no time in the output"
+    rings = sorted(float(r["RingSize"]) for r in rows if r["procedure"].startswith("ring-"))
+    assert len(set(rings)) == 5 and rings[-1] - rings[0] == 8.0, "ring sizes %s" % rings
     for row in rows:
         assert row["status"] == "done", "%s: %s" % (row["procedure"], row["error"])
     converged = [r["closed.Converged"] == "1" for r in rows]
@@ -46,6 +52,7 @@ def main():
         removing = [int(r["rank"]) for r in rows if float(r["removed_area"] or 0) > 0]
         assert all(none < k for k in removing), "no repair %d, tissue-removing repairs %s" % (none, removing)
         print("holds: no repair (rank %d) ranks above every repair that removes tissue %s" % (none, removing))
+    print("15 candidates in %s s on %s worker processes" % timed.groups())
     print("PASSED")
 
 
