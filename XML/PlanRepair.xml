@@ -58,6 +58,15 @@
           Node rows from annulus to free edge of the leaflet built from a cloud.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="LoadSteps" command="SetParameter" initial_string="LoadSteps"
+        number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="1" max="200"/>
+        <Documentation>
+          Valve Closure's pressure increments for every candidate (its own default, 20). 10 is
+          about a third faster, but moves coaptation heights by up to several percent and can
+          swap candidates whose heights are that close.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="OutputFolder" command="SetParameter"
         initial_string="OutputFolder" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
@@ -77,7 +86,7 @@
       </IntVectorProperty>
       <StringVectorProperty name="Script" command="SetScript" number_of_elements="1"
         panel_visibility="never"
-        default_values="import os&#10;import sys&#10;from paraview.modules.vtkRemotingCore import vtkPVPluginTracker&#10;tracker = vtkPVPluginTracker.GetInstance()&#10;plugins = [tracker.GetPluginFileName(k) for k in range(tracker.GetNumberOfPlugins()) if tracker.GetPluginName(k) == 'MitralKit']&#10;package = os.path.normpath(os.path.join(os.path.dirname(os.path.realpath(plugins[0])), '..', '..', '..', 'python'))&#10;if package not in sys.path:&#10;    sys.path.insert(0, package)&#10;from mitralkit import plan_repair&#10;plan_repair.plan_filter(self, workers=Workers, resolution=(CircumferentialResolution, RadialResolution), out=OutputFolder)&#10;">
+        default_values="import os&#10;import sys&#10;from paraview.modules.vtkRemotingCore import vtkPVPluginTracker&#10;tracker = vtkPVPluginTracker.GetInstance()&#10;plugins = [tracker.GetPluginFileName(k) for k in range(tracker.GetNumberOfPlugins()) if tracker.GetPluginName(k) == 'MitralKit']&#10;package = os.path.normpath(os.path.join(os.path.dirname(os.path.realpath(plugins[0])), '..', '..', '..', 'python'))&#10;if package not in sys.path:&#10;    sys.path.insert(0, package)&#10;from mitralkit import plan_repair&#10;plan_repair.plan_filter(self, workers=Workers, resolution=(CircumferentialResolution, RadialResolution), out=OutputFolder, load_steps=LoadSteps)&#10;">
         <Documentation>
           The filter's script: finds the mitralkit package beside the loaded MitralKit plugin
           and runs plan_repair.plan_filter on the input.

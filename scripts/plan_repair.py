@@ -56,10 +56,11 @@ RING_COUNT = 5  # ring labels tried: the automatic size and the nearest labels a
 RING_LABELS = (24, 40)  # smallest and largest complete ring label (mm)
 RESECTION_WIDTHS = (6, 10)  # mm, beside the segment preset's own width
 POLL = 0.02  # s between looks at the queue
-# ValveClosure's pressure increments for the plan: 10 instead of its 20 cut a closure's work by
-# about a third and move the orifice and coaptation height by under 1 % on the samples, which
-# leaves the ranking of every sample as it is at 20 (docs/sections/plan-gui.md).
-LOAD_STEPS = 10
+# ValveClosure's pressure increments for the plan: its own default. 10 would cut a closure's
+# work by about a third, but moves coaptation heights by up to 8 % (ring-30 on the P2-prolapse
+# sample: 3.61 mm at 10, 3.35 mm at 20) and so reorders candidates whose heights lie within
+# that (docs/sections/plan-gui.md); --load-steps / LoadSteps trade that for speed.
+LOAD_STEPS = 20
 
 
 def say(text):
@@ -723,7 +724,7 @@ def ranking_table(result, table):
     return table
 
 
-def plan_filter(algorithm, workers=2, resolution=(120, 15), out=""):
+def plan_filter(algorithm, workers=2, resolution=(120, 15), out="", load_steps=LOAD_STEPS):
     """Plan Repair's RequestData: plans the filter's input and fills its output table."""
     data = algorithm.GetInputDataObject(0, 0)
     total = len(candidates("P2", 30))
@@ -735,7 +736,7 @@ def plan_filter(algorithm, workers=2, resolution=(120, 15), out=""):
     table.Initialize()
     try:
         result = plan(data, out or default_folder(), workers=workers, resolution=resolution,
-                      progress=progress)
+                      progress=progress, load_steps=load_steps)
     except (PlanError, cohort.CaseError) as error:  # the reason, and an empty table
         from vtkmodules.vtkCommonCore import vtkOutputWindow
         vtkOutputWindow.GetInstance().DisplayErrorText("Plan Repair: %s" % error)

@@ -1,6 +1,6 @@
 """Run inside the ParaView GUI (`paraview --script=...` under xvfb-run via gui_session.sh, with
 PV_PLUGIN_PATH set and no PYTHONPATH): Plan Repair is in the plugin the GUI loaded at start-up;
-applied to the active source (the cloud reader of the dilated-annulus sample, 60 x 10 mesh) it
+applied to the active source (the cloud reader of the dilated-annulus sample, 60 x 10 mesh, 10 load steps) it
 ranks 15 candidates with a ring above no repair, shown in a spreadsheet view beside the valve.
 Writes MITRALKIT_GUI_MARKER only when every check passed."""
 import os
@@ -21,7 +21,8 @@ def main():
     simple.Show(shown, view)
     view.ResetCamera()
     simple.SetActiveSource(cloud)  # as a user selecting the reader in the Pipeline Browser
-    planner = simple.PlanRepair(OutputFolder=folder, CircumferentialResolution=60, RadialResolution=10)
+    planner = simple.PlanRepair(OutputFolder=folder, CircumferentialResolution=60, RadialResolution=10,
+                                LoadSteps=10)
     check(planner.Input == cloud, "Plan Repair did not take the active source")
     layout = simple.GetLayout(view)
     sheet = simple.CreateView("SpreadSheetView")

@@ -3,12 +3,13 @@ only the plugin loaded (no PYTHONPATH: the filter finds its mitralkit package fr
 - on the active source, a leaflet of the P2-prolapse sample at 120 x 15: 15 ranked candidates,
   ranks 1..15, a P2 repair above no repair, the table equal to the plan.csv it wrote, the state
   and plot written;
-- on the cloud reader itself and on a valve with chordae (60 x 10): the kind of input is
+- on the cloud reader itself and on a valve with chordae (60 x 10, 10 load steps): the kind of input is
   recognised, and the candidates that do not rebuild the chordae close identically on both;
 - on a sphere: an error naming what it got, and an empty table.
 
     pvpython TestPlanRepairFilter.py OUT
 """
+import builtins
 import csv
 import math
 import os
@@ -67,7 +68,9 @@ def main():
     check(field_text(table, "PlanFolder") == os.path.join(out, "leaflet"), "PlanFolder")
     check(field_text(table, "ProlapsingSegment") == "P2", "the prolapsing segment is %s, not P2"
           % field_text(table, "ProlapsingSegment"))
-    best = min(v for k, v in rank.items() if "P2" in k and ("quadrangular" in k or "neochordae" in k))
+    # builtins.min: a Programmable Filter's script runs in __main__ and leaves numpy_interface's
+    # min, max, sum... there in place of the built-in ones.
+    best = builtins.min(v for k, v in rank.items() if "P2" in k and ("quadrangular" in k or "neochordae" in k))
     check(best < rank["none"], "the best P2 repair ranks %d, no repair %d" % (best, rank["none"]))
     print("leaflet: a P2 repair (rank %d) above no repair (rank %d); %.1f s" % (
         best, rank["none"], table.GetFieldData().GetArray("PlanSeconds").GetValue(0)))
@@ -88,10 +91,10 @@ def main():
 
     # The cloud reader itself, and a valve with chordae built from the same mesh.
     coarse = {"CircumferentialResolution": 60, "RadialResolution": 10}
-    _, _, from_cloud = planned(simple, cloud, os.path.join(out, "cloud"), **coarse)
+    _, _, from_cloud = planned(simple, cloud, os.path.join(out, "cloud"), LoadSteps=10, **coarse)
     check_ranking(from_cloud, 15)
     valve = simple.ChordaeGenerator(Input=simple.PointCloudToLeaflet(Input=cloud, **coarse))
-    _, _, from_valve = planned(simple, valve, os.path.join(out, "valve"))
+    _, _, from_valve = planned(simple, valve, os.path.join(out, "valve"), LoadSteps=10)
     check_ranking(from_valve, 15)
     cloud_rows = {r["procedure"]: r for r in from_cloud}
     same = 0
