@@ -364,13 +364,14 @@ def as_unstructured(data):
 def work(filters, folder, valve, out, load_steps, alive=lambda: True, progress=None, log=say,
          label=0):
     """Closes candidates from the queue in @p folder until it is complete and every one is
-    claimed; the process that closes `none` completes the queue."""
+    claimed; the process that closes `none` completes the queue. @p alive() says, when nothing
+    is left to claim, whether waiting for the queue to grow is still worth it."""
     claims, rows = os.path.join(folder, "claims"), os.path.join(folder, "rows")
-    while alive():
+    while True:
         queue = read_json(os.path.join(folder, "queue.json"))
         name = next((n for n in queue["names"] if cohort.claim(claims, n)), None)
         if name is None:
-            if queue["complete"]:
+            if queue["complete"] or not alive():  # all taken, or nobody left to complete it
                 return
             time.sleep(POLL)
             continue
@@ -604,7 +605,11 @@ def plan(source, out, workers=2, resolution=(120, 15), plot=True, state=True, lo
             if progress:
                 progress(len(os.listdir(os.path.join(folder, "rows"))), row)
 
-        work(filters, folder, valve, out, load_steps, progress=report, log=log)
+        def helpers_left():  # False once every helper ended with the queue still open
+            return not (helpers and all(h.poll() is not None for h in helpers) and
+                        not read_json(os.path.join(folder, "queue.json"))["complete"])
+
+        work(filters, folder, valve, out, load_steps, alive=helpers_left, progress=report, log=log)
         rows = collect(folder, helpers)
         for helper in helpers:
             helper.wait(timeout=60)
