@@ -18,7 +18,7 @@
         (orifice below 20 mm2), no tissue removed before tissue removed, no orifice, the longer
         coaptation height, less tissue removed. OutputFolder receives plan.csv, plan.png,
         plan.pvsm (the top three closed valves side by side: File, Load State) and every
-        closed valve as CANDIDATE.vtu. Takes about a minute on two cores.
+        closed valve as CANDIDATE.vtu. Takes one to one and a half minutes on two free cores.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
