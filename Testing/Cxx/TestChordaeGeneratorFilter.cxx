@@ -364,7 +364,7 @@ void TestPrintSelfCoversProxy()
   chordae->AutoPlacePapillaryMusclesOff();
   std::ostringstream printed;
   chordae->Print(printed);
-  const std::regex property(R"(<(Int|Double)VectorProperty name="([A-Za-z0-9]+)")");
+  const std::regex property(R"re(<(Int|Double)VectorProperty name="([A-Za-z0-9]+)")re");
   int names = 0;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), property);
        it != std::sregex_iterator();
