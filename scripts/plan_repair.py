@@ -406,15 +406,22 @@ def end_with_parent():
         pass
 
 
+def wait_for_file(path, parent):
+    """Waits until @p path exists; False when the parent process @p parent ended first."""
+    while not os.path.exists(path):
+        if os.getppid() != parent:
+            return False
+        time.sleep(POLL)
+    return True
+
+
 def worker_main(folder, label):
     """A helper process: waits for the valve, then works the queue while its parent lives."""
     parent = os.getppid()
     end_with_parent()
     ready = os.path.join(folder, "ready.json")
-    while not os.path.exists(ready):
-        if os.getppid() != parent:
-            return 1
-        time.sleep(POLL)
+    if not wait_for_file(ready, parent):
+        return 1
     setup = read_json(ready)
     from mitralkit import MitralKitFilters as filters
     tips = setup["tips"]
@@ -513,10 +520,8 @@ def state_main(folder):
     end_with_parent()
     import paraview.simple  # noqa: F401  (the slow part, overlapped with the closures)
     request = os.path.join(folder, "state.json")
-    while not os.path.exists(request):
-        if os.getppid() != parent:
-            return 1
-        time.sleep(POLL)
+    if not wait_for_file(request, parent):
+        return 1
     script, pvsm = read_json(request)
     sys.argv = [script, pvsm]
     exec(compile(open(script).read(), script, "exec"), {"__name__": "plan_state"})
