@@ -15,7 +15,7 @@ set(classes
 
 vtk_module_add_module(MitralKit::Filters
   CLASSES ${classes}
-  SOURCES MitralArrays.cxx MitralDeckModel.cxx MitralParallel.cxx
-  PRIVATE_HEADERS MitralArrays.h MitralDeckModel.h MitralParallel.h)
+  SOURCES MitralArrays.cxx MitralDeckModel.cxx MitralParallel.cxx MeshTransfer.cxx
+  PRIVATE_HEADERS MitralArrays.h MitralDeckModel.h MitralParallel.h MeshTransfer.h)
 vtk_module_link(MitralKit::Filters PRIVATE MitralKit::Core)
 vtk_module_definitions(MitralKit::Filters PRIVATE MITRALKIT_VERSION="${PROJECT_VERSION}")

@@ -2,6 +2,7 @@
 #include "vtkChordaeGenerator.h"
 
 #include "ChordaeBuilder.h"
+#include "MeshTransfer.h"
 #include "MitralArrays.h"
 #include "MitralParallel.h"
 
@@ -144,22 +145,23 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
     outCD->CopyFieldOff(name);
   }
   const vtkIdType inPoints = input->GetNumberOfPoints();
-  outPD->CopyAllocate(inPD, inPoints);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
+  std::vector<vtkIdType> keptNodes;
   for (vtkIdType p = 0; p < inPoints; ++p)
   {
     const int id = result.NodeMap[static_cast<std::size_t>(p)];
     if (id >= 0)
     {
       points->InsertNextPoint(result.Nodes[static_cast<std::size_t>(id)].data());
-      outPD->CopyData(inPD, p, id);
+      keptNodes.push_back(p);
     }
   }
   output->SetPoints(points);
+  mitral::CopyTuples(inPD, keptNodes, outPD);
   output->Allocate(input->GetNumberOfCells());
-  outCD->CopyAllocate(inCD, input->GetNumberOfCells());
   vtkNew<vtkIdList> ids;
+  std::vector<vtkIdType> keptCells;
   for (const int c : result.KeptCells)
   {
     input->GetCellPoints(c, ids);
@@ -167,8 +169,10 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
     {
       ids->SetId(k, result.NodeMap[static_cast<std::size_t>(ids->GetId(k))]);
     }
-    outCD->CopyData(inCD, c, output->InsertNextCell(input->GetCellType(c), ids));
+    output->InsertNextCell(input->GetCellType(c), ids);
+    keptCells.push_back(c);
   }
+  mitral::CopyTuples(inCD, keptCells, outCD);
 
   // The chordae: new nodes and truss elements, every other array nulled on them, and their sets.
   for (const mitral::Point3& p : result.Chordae.NewNodes)

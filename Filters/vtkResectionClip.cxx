@@ -1,21 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkResectionClip.h"
 
+#include "MeshTransfer.h"
 #include "MitralArrays.h"
 #include "MitralParallel.h"
 #include "Resection.h"
 
 #include "vtkCellData.h"
-#include "vtkCellType.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
-#include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -24,50 +21,9 @@ vtkStandardNewMacro(vtkResectionClip);
 
 namespace
 {
+using mitral::Gathered;
 using mitral::Point3;
 const char* const SutureArrays[] = { "NSET_CUT_EDGE_1", "NSET_CUT_EDGE_2", "SutureDisplacement" };
-
-Point3 ToPoint(const double p[3])
-{
-  return { p[0], p[1], p[2] };
-}
-
-/// Point data over the input nodes and the nodes the cut made: copies the input's tuples and
-/// gives each new node the value mitral::ValueAtCutNode takes from its edge's ends.
-void BuildAllPointData(vtkPointData* in, const mitral::SurfaceCut& cut, vtkPointData* all)
-{
-  for (const char* name : SutureArrays)
-  {
-    all->CopyFieldOff(name);
-  }
-  all->CopyAllocate(in, static_cast<vtkIdType>(cut.Nodes.size()));
-  for (vtkIdType p = 0; p < cut.InputNodeCount; ++p)
-  {
-    all->CopyData(in, p, p);
-  }
-  for (std::size_t k = 0; k < cut.NewNodes.size(); ++k)
-  {
-    const mitral::EdgePoint& e = cut.NewNodes[k];
-    const vtkIdType id = cut.InputNodeCount + static_cast<vtkIdType>(k);
-    for (int a = 0; a < all->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* array = all->GetArray(a);
-      if (!array)
-      {
-        continue;
-      }
-      const bool isSet = array->GetName() && std::string(array->GetName()).rfind("NSET_", 0) == 0;
-      array->InsertTuple(id, array->GetTuple(e.A)); // grows the array to this node
-      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
-      {
-        array->SetComponent(id,
-                            c,
-                            mitral::ValueAtCutNode(
-                              e, array->GetComponent(e.A, c), array->GetComponent(e.B, c), isSet));
-      }
-    }
-  }
-}
 
 /// Membership values of node set @p name over the nodes of @p input; empty when absent.
 std::vector<double> SetValues(vtkPointSet* input, const char* name)
@@ -150,27 +106,13 @@ int vtkResectionClip::RequestData(vtkInformation*,
     return 1;
   }
   // The mesh: shell (leaflet) elements, the rest (chordae and others), the sets the core reads.
+  mitral::ShellSplit cells = mitral::SplitShells(input);
   mitral::ResectionInput mesh;
-  std::vector<vtkIdType> cells[2]; // input ids of the shell and of the other elements
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
-  {
-    mesh.Nodes.push_back(ToPoint(input->GetPoint(p)));
-  }
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const int type = input->GetCellType(c);
-    const bool shell = type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON;
-    std::vector<int>& connectivity = shell ? mesh.ShellConnectivity : mesh.OtherConnectivity;
-    input->GetCellPoints(c, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      connectivity.push_back(static_cast<int>(ids->GetId(k)));
-    }
-    (shell ? mesh.ShellOffsets : mesh.OtherOffsets)
-      .push_back(static_cast<int>(connectivity.size()));
-    cells[shell ? 0 : 1].push_back(c);
-  }
+  mesh.Nodes = mitral::NodesOf(input);
+  mesh.ShellConnectivity = std::move(cells.ShellConnectivity);
+  mesh.ShellOffsets = std::move(cells.ShellOffsets);
+  mesh.OtherConnectivity = std::move(cells.OtherConnectivity);
+  mesh.OtherOffsets = std::move(cells.OtherOffsets);
   mesh.Annulus = SetValues(input, "NSET_ANNULUS");
   mesh.FreeEdge = SetValues(input, "NSET_FREE_EDGE");
   mesh.Papillary1 = SetValues(input, "NSET_PAPILLARY_1");
@@ -193,13 +135,13 @@ int vtkResectionClip::RequestData(vtkInformation*,
   request.UseSegment = this->Segment != CUSTOM;
   request.OnSegment = static_cast<mitral::Segment>(std::max(this->Segment - SEGMENT_A1, 0));
   request.SegmentWidth = this->SegmentWidth;
-  request.BoxCenter = ToPoint(this->BoxCenter);
-  request.BoxSize = ToPoint(this->BoxSize);
-  request.BoxRotation = ToPoint(this->BoxRotation);
-  request.Plane1Origin = ToPoint(this->Plane1Origin);
-  request.Plane1Normal = ToPoint(this->Plane1Normal);
-  request.Plane2Origin = ToPoint(this->Plane2Origin);
-  request.Plane2Normal = ToPoint(this->Plane2Normal);
+  request.BoxCenter = Point3(this->BoxCenter);
+  request.BoxSize = Point3(this->BoxSize);
+  request.BoxRotation = Point3(this->BoxRotation);
+  request.Plane1Origin = Point3(this->Plane1Origin);
+  request.Plane1Normal = Point3(this->Plane1Normal);
+  request.Plane2Origin = Point3(this->Plane2Origin);
+  request.Plane2Normal = Point3(this->Plane2Normal);
   std::string why;
   mitral::MakeResectionRegion(request,
                               mesh,
@@ -212,7 +154,7 @@ int vtkResectionClip::RequestData(vtkInformation*,
     vtkErrorMacro(<< "Cannot resect: " << why << ".");
     return 1;
   }
-  if (cells[0].empty())
+  if (cells.ShellIds.empty())
   {
     vtkErrorMacro(<< "Cannot resect: the input has no shell (triangle or quad) elements.");
     return 1;
@@ -232,7 +174,7 @@ int vtkResectionClip::RequestData(vtkInformation*,
   }
   if (result.Outcome != mitral::ResectionOutcome::Resected)
   {
-    vtkErrorMacro(<< "The resection region removes the whole leaflet (" << cells[0].size()
+    vtkErrorMacro(<< "The resection region removes the whole leaflet (" << cells.ShellIds.size()
                   << " elements); shrink the " << (box ? "box" : "wedge") << ".");
     return 1;
   }
@@ -240,95 +182,40 @@ int vtkResectionClip::RequestData(vtkInformation*,
   {
     vtkWarningMacro(<< "No suture pairs: " << result.NoPairReason << ".");
   }
+  // Point data over the input nodes and the nodes the cut made (the suture arrays are remade).
   vtkNew<vtkPointData> allPD;
-  BuildAllPointData(input->GetPointData(), cut, allPD);
+  for (const char* name : SutureArrays)
+  {
+    allPD->CopyFieldOff(name);
+  }
+  mitral::InterpolateCutPointData(input->GetPointData(), cut, allPD);
 
   // Output 0: the kept nodes in their order, the kept shells, the kept other elements.
-  std::vector<vtkIdType> outId(cut.Nodes.size(), -1);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkPointData* outPD = output->GetPointData();
-  outPD->CopyAllocate(allPD, static_cast<vtkIdType>(cut.Nodes.size()));
+  vtkCellData* inCD = input->GetCellData();
+  mitral::GridBuilder kept(cut.Nodes.size());
   for (std::size_t p = 0; p < cut.Nodes.size(); ++p)
   {
     if (result.KeptNode[p])
     {
-      outId[p] = points->InsertNextPoint(cut.Nodes[p].data());
-      outPD->CopyData(allPD, static_cast<vtkIdType>(p), outId[p]);
+      kept.AddNode(static_cast<vtkIdType>(p));
     }
   }
-  output->SetPoints(points);
-  vtkCellData* inCD = input->GetCellData();
-  auto copyFaces = [&](const std::vector<mitral::CutFace>& faces,
-                       vtkUnstructuredGrid* to,
-                       std::vector<vtkIdType>& toId,
-                       vtkPoints* toPoints,
-                       vtkPointData* toPD)
-  {
-    vtkNew<vtkIdList> corners;
-    for (const mitral::CutFace& face : faces)
-    {
-      corners->SetNumberOfIds(static_cast<vtkIdType>(face.Nodes.size()));
-      for (std::size_t k = 0; k < face.Nodes.size(); ++k)
-      {
-        vtkIdType& id = toId[static_cast<std::size_t>(face.Nodes[k])];
-        if (id < 0) // a node of the removed tissue, met for the first time
-        {
-          id = toPoints->InsertNextPoint(cut.Nodes[static_cast<std::size_t>(face.Nodes[k])].data());
-          toPD->CopyData(allPD, face.Nodes[k], id);
-        }
-        corners->SetId(static_cast<vtkIdType>(k), id);
-      }
-      const vtkIdType parent = cells[0][static_cast<std::size_t>(face.Parent)];
-      const int type = face.Original ? input->GetCellType(parent) : VTK_TRIANGLE;
-      to->GetCellData()->CopyData(inCD, parent, to->InsertNextCell(type, corners));
-    }
-  };
-  const auto outCells = static_cast<vtkIdType>(cut.Kept.size() + result.KeptOtherElements.size());
-  output->GetCellData()->CopyAllocate(inCD, outCells);
-  output->Allocate(outCells);
-  copyFaces(cut.Kept, output, outId, points, outPD);
+  kept.AddFaces(cut.Kept, input, cells.ShellIds);
   for (int e : result.KeptOtherElements)
   {
-    const vtkIdType c = cells[1][static_cast<std::size_t>(e)];
-    input->GetCellPoints(c, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      ids->SetId(k, outId[static_cast<std::size_t>(ids->GetId(k))]);
-    }
-    output->GetCellData()->CopyData(inCD, c, output->InsertNextCell(input->GetCellType(c), ids));
+    kept.AddCell(input, cells.OtherIds[static_cast<std::size_t>(e)]);
   }
+  kept.Fill(output, cut.Nodes, allPD, inCD);
+  vtkPointData* outPD = output->GetPointData();
+  outPD->AddArray(mitral::NewSetArray("NSET_CUT_EDGE_1", Gathered(result.CutEdge1, kept.Nodes())));
+  outPD->AddArray(mitral::NewSetArray("NSET_CUT_EDGE_2", Gathered(result.CutEdge2, kept.Nodes())));
+  outPD->AddArray(mitral::NewVectorArray("SutureDisplacement",
+                                         Gathered(result.SutureDisplacement, kept.Nodes())));
 
-  // Suture sets and displacements.
-  const vtkIdType outPoints = points->GetNumberOfPoints();
-  auto edge1 = mitral::NewSetArray("NSET_CUT_EDGE_1", outPoints);
-  auto edge2 = mitral::NewSetArray("NSET_CUT_EDGE_2", outPoints);
-  vtkNew<vtkDoubleArray> displacement;
-  displacement->SetName("SutureDisplacement");
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(outPoints);
-  for (std::size_t p = 0; p < cut.Nodes.size(); ++p)
-  {
-    if (outId[p] >= 0)
-    {
-      edge1->SetValue(outId[p], static_cast<unsigned char>(result.CutEdge1[p]));
-      edge2->SetValue(outId[p], static_cast<unsigned char>(result.CutEdge2[p]));
-      displacement->SetTypedTuple(outId[p], result.SutureDisplacement[p].data());
-    }
-  }
-  outPD->AddArray(edge1);
-  outPD->AddArray(edge2);
-  outPD->AddArray(displacement);
-
-  // Removed tissue (output 1), for display.
-  std::vector<vtkIdType> removedId(cut.Nodes.size(), -1);
-  vtkNew<vtkPoints> removedPoints;
-  removedPoints->SetDataTypeToDouble();
-  removedOutput->GetPointData()->CopyAllocate(allPD);
-  removedOutput->SetPoints(removedPoints);
-  removedOutput->Allocate(static_cast<vtkIdType>(cut.Removed.size()));
-  removedOutput->GetCellData()->CopyAllocate(inCD, static_cast<vtkIdType>(cut.Removed.size()));
-  copyFaces(cut.Removed, removedOutput, removedId, removedPoints, removedOutput->GetPointData());
+  // Removed tissue (output 1), for display: its nodes in the order its faces meet them.
+  mitral::GridBuilder removed(cut.Nodes.size());
+  removed.AddFaces(cut.Removed, input, cells.ShellIds);
+  removed.Fill(removedOutput, cut.Nodes, allPD, inCD);
 
   // Measures.
   vtkFieldData* fieldData = output->GetFieldData();

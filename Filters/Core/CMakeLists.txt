@@ -14,6 +14,7 @@ add_library(MitralKitCore STATIC
   ChordaeBuilder.cxx
   ChordaeEditing.cxx
   ShellTopology.cxx
+  BoxGrid.cxx
   SurfaceCut.cxx
   AnnulusCurve.cxx SurfacePaths.cxx SurfaceColumns.cxx
   SuturePairing.cxx

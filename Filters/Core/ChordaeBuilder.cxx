@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ChordaeBuilder.h"
 
+#include "BoxGrid.h"
 #include "ShellTopology.h"
 #include "ValveMeasures.h"
 
@@ -44,6 +45,7 @@ std::vector<Facet> Facets(const std::vector<std::vector<int>>& shells,
                           const std::vector<Point3>& points)
 {
   std::vector<Facet> facets;
+  facets.reserve(2 * shells.size());
   for (const std::vector<int>& face : shells)
   {
     auto at = [&](std::size_t k) -> const Point3&
@@ -85,6 +87,15 @@ int CountChordsCrossing(const std::vector<std::vector<int>>& shells,
     return id < existing ? points[static_cast<std::size_t>(id)]
                          : chordae.NewNodes[static_cast<std::size_t>(id - existing)];
   };
+  std::vector<Point3> lows;
+  std::vector<Point3> highs;
+  for (const Facet& facet : facets)
+  {
+    lows.push_back(facet.Low);
+    highs.push_back(facet.High);
+  }
+  const BoxGrid grid(lows, highs);
+  std::vector<int> near;
   // The leaflet's edges count as the leaflet: a chord through one crosses.
   constexpr double onEdge = -1e-9;
   int crossing = 0;
@@ -101,8 +112,10 @@ int CountChordsCrossing(const std::vector<std::vector<int>>& shells,
       const Point3 end = b - d;
       const Point3 low = start.cwiseMin(end);
       const Point3 high = start.cwiseMax(end);
-      for (const Facet& facet : facets)
+      grid.Candidates(low, high, near);
+      for (const int f : near)
       {
+        const Facet& facet = facets[static_cast<std::size_t>(f)];
         if ((high.array() < facet.Low.array()).any() || (low.array() > facet.High.array()).any())
         {
           continue;

@@ -20,7 +20,10 @@ namespace
 {
 std::vector<int> SortedUnique(std::vector<int> ids)
 {
-  std::sort(ids.begin(), ids.end());
+  if (!std::is_sorted(ids.begin(), ids.end())) // sets read from a mesh come in order
+  {
+    std::sort(ids.begin(), ids.end());
+  }
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   return ids;
 }
@@ -73,7 +76,6 @@ void AppendNumber(std::string& out, double value)
   char sci[40];
   const std::to_chars_result shortest =
     std::to_chars(sci, sci + sizeof(sci) - 1, value, std::chars_format::scientific);
-  *shortest.ptr = '\0'; // to_chars does not terminate; atoi below reads the exponent
   const char* e = std::find(sci, shortest.ptr, 'e');
   char digits[24];
   int count = 0;
@@ -84,7 +86,15 @@ void AppendNumber(std::string& out, double value)
       digits[count++] = *c;
     }
   }
-  const int exponent = std::atoi(e + 1);
+  int exponent = 0; // to_chars writes e, a sign and at least two digits
+  for (const char* c = e + 2; c < shortest.ptr; ++c)
+  {
+    exponent = 10 * exponent + (*c - '0');
+  }
+  if (e != shortest.ptr && e[1] == '-')
+  {
+    exponent = -exponent;
+  }
   const int precision = std::max(count, 15);
   char text[64];
   char* t = text;
@@ -126,9 +136,10 @@ void AppendNumber(std::string& out, double value)
     }
     length = static_cast<std::size_t>(r.ptr - text);
   }
-  const std::size_t start = out.size();
+  const bool hasPoint = std::any_of(
+    text, text + length, [](char c) { return c == '.' || c == 'e' || c == 'E' || c == 'n'; });
   out.append(text, length);
-  if (out.find_first_of(".eEn", start) == std::string::npos)
+  if (!hasPoint)
   {
     out += '.';
   }
@@ -416,7 +427,10 @@ void WriteRepairBoundary(std::ostream& out, const FEModel& model, const RepairSt
   }
 }
 
-void WriteHeldRepairs(std::ostream& out, const FEModel& model, const DeckPlan& plan, std::size_t count)
+void WriteHeldRepairs(std::ostream& out,
+                      const FEModel& model,
+                      const DeckPlan& plan,
+                      std::size_t count)
 {
   for (std::size_t k = 0; k < count; ++k)
   {

@@ -19,9 +19,10 @@ bool IsMember(const std::vector<double>& set, std::size_t id)
 double FacesArea(const std::vector<CutFace>& faces, const std::vector<Point3>& nodes)
 {
   double area = 0.0;
+  std::vector<Point3> corners;
   for (const CutFace& face : faces)
   {
-    std::vector<Point3> corners;
+    corners.clear();
     for (int id : face.Nodes)
     {
       corners.push_back(nodes[static_cast<std::size_t>(id)]);
@@ -196,9 +197,10 @@ void Measure(ResectionResult& result)
   m.SuturePairCount = result.Paired ? static_cast<int>(result.Sides.Side1.size()) : 0;
   m.SnappedNodeCount =
     static_cast<int>(std::set<int>(cut.SnappedNodes.begin(), cut.SnappedNodes.end()).size());
+  std::vector<Point3> corners;
   for (const CutFace& face : cut.Kept)
   {
-    std::vector<Point3> corners;
+    corners.clear();
     for (int id : face.Nodes)
     {
       corners.push_back(cut.Nodes[static_cast<std::size_t>(id)]);

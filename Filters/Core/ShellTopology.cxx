@@ -8,6 +8,43 @@
 
 namespace mitral
 {
+namespace
+{
+/// Sorts @p edges as std::sort would (by first node, then second), in linear time: two stable
+/// counting passes, by the second node and then by the first.
+void SortEdges(std::vector<ShellTopology::Edge>& edges)
+{
+  int largest = -1;
+  for (const ShellTopology::Edge& e : edges)
+  {
+    if (e.first < 0 || e.second < 0)
+    {
+      std::sort(edges.begin(), edges.end()); // negative ids: no counting
+      return;
+    }
+    largest = std::max({ largest, e.first, e.second });
+  }
+  std::vector<ShellTopology::Edge> sorted(edges.size());
+  std::vector<std::size_t> start(static_cast<std::size_t>(largest) + 2);
+  auto pass =
+    [&](auto node, std::vector<ShellTopology::Edge>& from, std::vector<ShellTopology::Edge>& to)
+  {
+    std::fill(start.begin(), start.end(), 0);
+    for (const ShellTopology::Edge& e : from)
+    {
+      ++start[static_cast<std::size_t>(node(e)) + 1];
+    }
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    for (const ShellTopology::Edge& e : from)
+    {
+      to[start[static_cast<std::size_t>(node(e))]++] = e;
+    }
+  };
+  pass([](const ShellTopology::Edge& e) { return e.second; }, edges, sorted);
+  pass([](const ShellTopology::Edge& e) { return e.first; }, sorted, edges);
+}
+}
+
 ShellTopology::ShellTopology(const std::vector<int>& offsets,
                              const std::vector<int>& connectivity,
                              const std::function<bool(int)>& include)
@@ -39,7 +76,8 @@ void ShellTopology::AddFace(const int* corners, std::size_t count)
   {
     return;
   }
-  this->FaceCorners.emplace_back(corners, corners + count);
+  this->FaceNodes.insert(this->FaceNodes.end(), corners, corners + count);
+  this->FaceOffsets.push_back(static_cast<int>(this->FaceNodes.size()));
   for (std::size_t k = 0; k < count; ++k)
   {
     this->Pending.push_back(Key(corners[k], corners[(k + 1) % count]));
@@ -56,7 +94,7 @@ void ShellTopology::Finish()
   }
   all.insert(all.end(), this->Pending.begin(), this->Pending.end());
   this->Pending.clear();
-  std::sort(all.begin(), all.end());
+  SortEdges(all);
   this->EdgeUses.clear();
   for (std::size_t k = 0; k < all.size();)
   {
@@ -108,11 +146,11 @@ std::vector<int> ShellTopology::UsedNodes() const
     nodes.push_back(entry.first.first);
     nodes.push_back(entry.first.second);
   }
-  for (const std::vector<int>& face : this->FaceCorners)
+  for (std::size_t f = 0; f + 1 < this->FaceOffsets.size(); ++f)
   {
-    if (face.size() == 1)
+    if (this->FaceOffsets[f + 1] - this->FaceOffsets[f] == 1) // no edge of its own
     {
-      nodes.push_back(face.front()); // a one-corner face has no edge of its own
+      nodes.push_back(this->FaceNodes[static_cast<std::size_t>(this->FaceOffsets[f])]);
     }
   }
   std::sort(nodes.begin(), nodes.end());
@@ -134,11 +172,13 @@ std::vector<int> ShellTopology::Pieces(std::size_t nodeCount, int* pieceCount) c
     }
     return x;
   };
-  for (const std::vector<int>& face : this->FaceCorners)
+  for (std::size_t f = 0; f + 1 < this->FaceOffsets.size(); ++f)
   {
-    for (int id : face)
+    const int first = this->FaceNodes[static_cast<std::size_t>(this->FaceOffsets[f])];
+    for (int k = this->FaceOffsets[f]; k < this->FaceOffsets[f + 1]; ++k)
     {
-      parent[static_cast<std::size_t>(find(id))] = find(face.front());
+      parent[static_cast<std::size_t>(find(this->FaceNodes[static_cast<std::size_t>(k)]))] =
+        find(first);
     }
   }
   std::vector<int> piece(nodeCount, -1);
@@ -223,8 +263,8 @@ double ShellTopology::Length(const std::vector<Edge>& edges, const std::vector<P
   double length = 0.0;
   for (const Edge& e : edges)
   {
-    length += (nodes[static_cast<std::size_t>(e.first)] - nodes[static_cast<std::size_t>(e.second)])
-                .norm();
+    length +=
+      (nodes[static_cast<std::size_t>(e.first)] - nodes[static_cast<std::size_t>(e.second)]).norm();
   }
   return length;
 }

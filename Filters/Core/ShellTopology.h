@@ -69,7 +69,8 @@ public:
 
 private:
   std::vector<Edge> Pending;
-  std::vector<std::vector<int>> FaceCorners;
+  std::vector<int> FaceOffsets{ 0 }; ///< face f: FaceNodes[FaceOffsets[f] .. FaceOffsets[f + 1])
+  std::vector<int> FaceNodes;
   std::vector<std::pair<Edge, int>> EdgeUses;
 };
 }
