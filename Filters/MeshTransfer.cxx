@@ -5,6 +5,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -102,6 +103,28 @@ ShellSplit SplitShells(vtkPointSet* mesh)
     (shell ? split.ShellIds : split.OtherIds).push_back(c);
   }
   return split;
+}
+
+std::vector<double> PointSetValues(vtkPointSet* mesh, const char* name)
+{
+  vtkDataArray* set = mesh->GetPointData()->GetArray(name);
+  std::vector<double> values;
+  for (vtkIdType p = 0; set && p < mesh->GetNumberOfPoints(); ++p)
+  {
+    values.push_back(set->GetComponent(p, 0));
+  }
+  return values;
+}
+
+void GridBuilder::AddNodes(const std::vector<char>& keep)
+{
+  for (std::size_t k = 0; k < keep.size(); ++k)
+  {
+    if (keep[k])
+    {
+      this->AddNode(static_cast<vtkIdType>(k));
+    }
+  }
 }
 
 vtkIdType GridBuilder::AddNode(vtkIdType source)

@@ -46,6 +46,10 @@ struct ShellSplit
 };
 ShellSplit SplitShells(vtkPointSet* mesh);
 
+/// The values of node set NSET_... @p name (first component) over the nodes of @p mesh; empty
+/// when the mesh has no such array.
+std::vector<double> PointSetValues(vtkPointSet* mesh, const char* name);
+
 /// An output grid assembled from source nodes (numbered 0 .. count - 1, e.g. the nodes of a
 /// SurfaceCut) and source cells: every node it meets becomes the next output node, every cell
 /// the next output cell; Fill then writes the points, the cells and their attribute tuples.
@@ -59,6 +63,9 @@ public:
 
   /// The output id of source node @p source, which becomes the next output node if it is new.
   vtkIdType AddNode(vtkIdType source);
+
+  /// Adds every source node k with @p keep[k] non-zero, in order (AddNode).
+  void AddNodes(const std::vector<char>& keep);
 
   /// Appends the faces of a cut surface, each with its parent input cell
   /// (@p shellIds[face.Parent]) as the source of its cell data: a kept original face with the

@@ -25,17 +25,6 @@ using mitral::Gathered;
 using mitral::Point3;
 const char* const SutureArrays[] = { "NSET_CUT_EDGE_1", "NSET_CUT_EDGE_2", "SutureDisplacement" };
 
-/// Membership values of node set @p name over the nodes of @p input; empty when absent.
-std::vector<double> SetValues(vtkPointSet* input, const char* name)
-{
-  vtkDataArray* set = input->GetPointData()->GetArray(name);
-  std::vector<double> values;
-  for (vtkIdType p = 0; set && p < input->GetNumberOfPoints(); ++p)
-  {
-    values.push_back(set->GetComponent(p, 0));
-  }
-  return values;
-}
 }
 
 vtkResectionClip::vtkResectionClip()
@@ -113,10 +102,10 @@ int vtkResectionClip::RequestData(vtkInformation*,
   mesh.ShellOffsets = std::move(cells.ShellOffsets);
   mesh.OtherConnectivity = std::move(cells.OtherConnectivity);
   mesh.OtherOffsets = std::move(cells.OtherOffsets);
-  mesh.Annulus = SetValues(input, "NSET_ANNULUS");
-  mesh.FreeEdge = SetValues(input, "NSET_FREE_EDGE");
-  mesh.Papillary1 = SetValues(input, "NSET_PAPILLARY_1");
-  mesh.Papillary2 = SetValues(input, "NSET_PAPILLARY_2");
+  mesh.Annulus = mitral::PointSetValues(input, "NSET_ANNULUS");
+  mesh.FreeEdge = mitral::PointSetValues(input, "NSET_FREE_EDGE");
+  mesh.Papillary1 = mitral::PointSetValues(input, "NSET_PAPILLARY_1");
+  mesh.Papillary2 = mitral::PointSetValues(input, "NSET_PAPILLARY_2");
   mitral::ValveLandmarks landmarks;
   if (mitral::GetValveLandmarks(input->GetFieldData(), landmarks))
   {
@@ -193,13 +182,7 @@ int vtkResectionClip::RequestData(vtkInformation*,
   // Output 0: the kept nodes in their order, the kept shells, the kept other elements.
   vtkCellData* inCD = input->GetCellData();
   mitral::GridBuilder kept(cut.Nodes.size());
-  for (std::size_t p = 0; p < cut.Nodes.size(); ++p)
-  {
-    if (result.KeptNode[p])
-    {
-      kept.AddNode(static_cast<vtkIdType>(p));
-    }
-  }
+  kept.AddNodes(result.KeptNode);
   kept.AddFaces(cut.Kept, input, cells.ShellIds);
   for (int e : result.KeptOtherElements)
   {
