@@ -15,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVariant.h"
 
 #include <algorithm>
 
@@ -41,6 +42,18 @@ bool CopyPlain(vtkAbstractArray* from, const std::vector<vtkIdType>& sources, vt
     std::copy_n(source + sources[k] * width, width, target + static_cast<vtkIdType>(k) * width);
   }
   return true;
+}
+
+/// Sets values [@p begin, @p end) of @p array to zero when it is a plain array of value type T.
+template<typename T>
+bool FillPlain(vtkDataArray* array, vtkIdType begin, vtkIdType end)
+{
+  auto* plain = vtkAOSDataArrayTemplate<T>::FastDownCast(array);
+  if (plain)
+  {
+    std::fill(plain->GetPointer(0) + begin, plain->GetPointer(0) + end, T(0));
+  }
+  return plain != nullptr;
 }
 }
 
@@ -80,6 +93,35 @@ void CopyTuples(vtkDataSetAttributes* from,
       target->InsertTuplesStartingAt(0, ids, source);
     }
   }
+}
+
+vtkIdType AppendNullTuples(vtkDataSetAttributes* data, vtkIdType count)
+{
+  vtkIdType first = -1;
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = data->GetArray(a); // NullData leaves other arrays alone too
+    if (!array)
+    {
+      continue;
+    }
+    const vtkIdType start = array->GetNumberOfTuples();
+    first = first < 0 ? start : std::min(first, start);
+    array->Resize(start + count); // SetNumberOfTuples alone would not keep the values
+    array->SetNumberOfTuples(start + count);
+    const vtkIdType begin = start * array->GetNumberOfComponents();
+    const vtkIdType end = (start + count) * array->GetNumberOfComponents();
+    if (!FillPlain<unsigned char>(array, begin, end) && !FillPlain<double>(array, begin, end) &&
+        !FillPlain<float>(array, begin, end) && !FillPlain<int>(array, begin, end) &&
+        !FillPlain<vtkIdType>(array, begin, end))
+    {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        array->SetVariantValue(k, vtkVariant(0));
+      }
+    }
+  }
+  return first;
 }
 
 bool IsShellCell(int type)

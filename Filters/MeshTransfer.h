@@ -29,6 +29,10 @@ void CopyTuples(vtkDataSetAttributes* from,
                 const std::vector<vtkIdType>& sources,
                 vtkDataSetAttributes* to);
 
+/// Appends @p count tuples to every array of @p data, as NullData would one by one: zeros, or
+/// empty strings. Returns the id of the first new tuple.
+vtkIdType AppendNullTuples(vtkDataSetAttributes* data, vtkIdType count);
+
 /// True for the cell types a leaflet is made of: triangles, quads and polygons.
 bool IsShellCell(int type);
 

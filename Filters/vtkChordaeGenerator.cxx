@@ -177,8 +177,9 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
   // The chordae: new nodes and truss elements, every other array nulled on them, and their sets.
   for (const mitral::Point3& p : result.Chordae.NewNodes)
   {
-    outPD->NullData(points->InsertNextPoint(p.data()));
+    points->InsertNextPoint(p.data());
   }
+  mitral::AppendNullTuples(outPD, static_cast<vtkIdType>(result.Chordae.NewNodes.size()));
   for (int k = 0; k < 2; ++k)
   {
     auto tip = mitral::NewSetArray(GeneratedPointSets[k], points->GetNumberOfPoints());
@@ -189,8 +190,9 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
   for (const std::array<int, 2>& element : result.Elements)
   {
     const vtkIdType line[2] = { element[0], element[1] };
-    outCD->NullData(output->InsertNextCell(VTK_LINE, 2, line));
+    output->InsertNextCell(VTK_LINE, 2, line);
   }
+  mitral::AppendNullTuples(outCD, static_cast<vtkIdType>(result.Elements.size()));
   const vtkIdType cellCount = output->GetNumberOfCells();
   auto mainSet = mitral::NewSetArray(GeneratedCellSets[0], cellCount);
   auto subSet = mitral::NewSetArray(GeneratedCellSets[1], cellCount);

@@ -21,6 +21,9 @@ echo
 echo "| step | median |"
 echo "|---|---|"
 "$bench" "$cloud" interactive 51 | sed 's/^| /| /'
+plugin="$(ls "$build"/lib/paraview-*/plugins/MitralKit/MitralKit.so | head -1)"
+read -r widget_ms _ <<< "$(pvpython "$root/scripts/benchmark_widget.py" "$plugin" "$cloud" 51 2>/dev/null | tail -1)"
+echo "| widget move in pvpython (proxies, UpdatePipeline) | $widget_ms ms |"
 echo
 echo "ValveClosure at its defaults (chordae, 20 load steps to 120 mmHg) on the normal sample:"
 echo
@@ -45,7 +48,6 @@ done
 
 # The users' path: SaveData in pvpython (the AbaqusWriter proxy), on the same meshes as above,
 # in the same run as meshio's MB/s on them.
-plugin="$(ls "$build"/lib/paraview-*/plugins/MitralKit/MitralKit.so | head -1)"
 echo
 echo "SaveData in pvpython (leaflet + chordae, Abaqus deck), median of 3:"
 echo

@@ -37,7 +37,8 @@ set(filter_tests
   TestChordaeGeneratorFilter
   TestResectionClipFilter
   TestValveMetricsFilter
-  TestBadInputMatrix)
+  TestBadInputMatrix
+  TestMeshTransfer)
 foreach(test IN LISTS filter_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Filters MitralKit::Core VTK::CommonCore
