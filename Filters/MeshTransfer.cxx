@@ -132,14 +132,15 @@ bool IsShellCell(int type)
 ShellSplit SplitShells(vtkPointSet* mesh)
 {
   ShellSplit split;
-  vtkNew<vtkIdList> ids;
+  vtkNew<vtkIdList> scratch;
   for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
   {
     const bool shell = IsShellCell(mesh->GetCellType(c));
     std::vector<int>& connectivity = shell ? split.ShellConnectivity : split.OtherConnectivity;
-    mesh->GetCellPoints(c, ids);
-    connectivity.insert(
-      connectivity.end(), ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+    vtkIdType count = 0;
+    const vtkIdType* corners = nullptr;
+    mesh->GetCellPoints(c, count, corners, scratch);
+    connectivity.insert(connectivity.end(), corners, corners + count);
     (shell ? split.ShellOffsets : split.OtherOffsets)
       .push_back(static_cast<int>(connectivity.size()));
     (shell ? split.ShellIds : split.OtherIds).push_back(c);

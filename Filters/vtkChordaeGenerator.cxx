@@ -56,12 +56,14 @@ mitral::ChordaeInput CoreInput(vtkPointSet* input)
   {
     input->GetPoint(p, mesh.Nodes[static_cast<std::size_t>(p)].data());
   }
-  vtkNew<vtkIdList> ids;
+  vtkNew<vtkIdList> scratch;
   std::vector<int> corners;
   for (vtkIdType c = 0; c < cells; ++c)
   {
-    input->GetCellPoints(c, ids);
-    corners.assign(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfIds());
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    input->GetCellPoints(c, count, ids, scratch);
+    corners.assign(ids, ids + count);
     const int type = input->GetCellType(c);
     if (type == VTK_PIXEL && corners.size() == 4)
     {
@@ -160,16 +162,20 @@ int vtkChordaeGenerator::RequestData(vtkInformation*,
   output->SetPoints(points);
   mitral::CopyTuples(inPD, keptNodes, outPD);
   output->Allocate(input->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
+  vtkNew<vtkIdList> scratch;
   std::vector<vtkIdType> keptCells;
+  std::vector<vtkIdType> corners;
   for (const int c : result.KeptCells)
   {
-    input->GetCellPoints(c, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    input->GetCellPoints(c, count, ids, scratch);
+    corners.resize(static_cast<std::size_t>(count));
+    for (vtkIdType k = 0; k < count; ++k)
     {
-      ids->SetId(k, result.NodeMap[static_cast<std::size_t>(ids->GetId(k))]);
+      corners[static_cast<std::size_t>(k)] = result.NodeMap[static_cast<std::size_t>(ids[k])];
     }
-    output->InsertNextCell(input->GetCellType(c), ids);
+    output->InsertNextCell(input->GetCellType(c), count, corners.data());
     keptCells.push_back(c);
   }
   mitral::CopyTuples(inCD, keptCells, outCD);
