@@ -18,4 +18,6 @@ vtk_module_add_module(MitralKit::Filters
   SOURCES MitralArrays.cxx MitralDeckModel.cxx MitralParallel.cxx
   PRIVATE_HEADERS MitralArrays.h MitralDeckModel.h MitralParallel.h)
 vtk_module_link(MitralKit::Filters PRIVATE MitralKit::Core)
+# The JSON side of the markups reader.
+vtk_module_sources(MitralKit::Filters PRIVATE SlicerMarkupsJson.cxx SlicerMarkupsJson.h)
 vtk_module_definitions(MitralKit::Filters PRIVATE MITRALKIT_VERSION="${PROJECT_VERSION}")

@@ -20,6 +20,9 @@
  * later write for models and markups, so the output matches an STL exported from Slicer) or
  * RAS; RAS = (−x, −y, z) of LPS.
  *
+ * The reader parses the file (SlicerMarkupsJson.h); what the values mean, the markup chosen and
+ * the conversion are mitral::ChooseMarkup and mitral::ReadMarkupPoints (Core/SlicerMarkups.h).
+ *
  * Errors (vtkErrorMacro, empty output): no file name, a missing or unreadable file, malformed
  * JSON (with the line and column), no markups, MarkupIndex out of range, a markup of another
  * type (named), a curve with fewer than 3 defined points, a position that is not three finite

@@ -30,6 +30,8 @@ add_library(MitralKitCore STATIC
   SystolicChordLength.cxx
   FrdResults.cxx)
 add_library(MitralKit::Core ALIAS MitralKitCore)
+# What a 3D Slicer markups file says, from the values its JSON parser found.
+target_sources(MitralKitCore PRIVATE SlicerMarkups.cxx)
 target_include_directories(MitralKitCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MitralKitCore PUBLIC Eigen3::Eigen)
 target_compile_options(MitralKitCore PRIVATE

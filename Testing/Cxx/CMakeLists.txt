@@ -18,6 +18,7 @@ set(core_tests
   TestEdgeToEdgeStitch
   TestSystolicChordLength
   TestAnnuloplastyRing
+  TestSlicerMarkups
   TestShellTopology)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
