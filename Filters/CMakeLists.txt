@@ -20,4 +20,6 @@ vtk_module_add_module(MitralKit::Filters
 vtk_module_link(MitralKit::Filters PRIVATE MitralKit::Core)
 # The JSON side of the markups reader.
 vtk_module_sources(MitralKit::Filters PRIVATE SlicerMarkupsJson.cxx SlicerMarkupsJson.h)
+# The pipeline side of the closure solve: time steps, the closed valve's arrays, its table.
+vtk_module_sources(MitralKit::Filters PRIVATE ValveClosureArrays.cxx ValveClosureArrays.h)
 vtk_module_definitions(MitralKit::Filters PRIVATE MITRALKIT_VERSION="${PROJECT_VERSION}")

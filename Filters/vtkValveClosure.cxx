@@ -1,27 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkValveClosure.h"
 
-#include "ClosureMeasures.h"
 #include "ClosureSolver.h"
-#include "MitralArrays.h"
 #include "MitralDeckModel.h"
+#include "ValveClosureArrays.h"
 
-#include "vtkCellData.h"
-#include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <algorithm>
-#include <cmath>
+#include <memory>
 #include <vector>
 
 vtkStandardNewMacro(vtkValveClosure);
@@ -34,18 +26,6 @@ struct vtkValveClosure::Solution
   mitral::FEModel Model;
   mitral::ClosureResult Result;
 };
-
-namespace
-{
-vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-}
 
 vtkValveClosure::vtkValveClosure()
 {
@@ -108,12 +88,8 @@ int vtkValveClosure::RequestInformation(vtkInformation*,
 {
   // One time step per load increment, valued by its pressure in mmHg; step 0 is the valve
   // after the prescribed motions, at no pressure.
-  const int steps = std::max(this->LoadSteps, 1);
-  std::vector<double> times(static_cast<std::size_t>(steps) + 1);
-  for (int i = 0; i <= steps; ++i)
-  {
-    times[static_cast<std::size_t>(i)] = this->PeakPressure * i / steps;
-  }
+  const std::vector<double> times =
+    mitral::LoadStepPressures(this->PeakPressure, this->LoadSteps);
   const double range[2] = { times.front(), times.back() };
   for (int port = 0; port < 2; ++port)
   {
@@ -211,87 +187,15 @@ int vtkValveClosure::RequestData(vtkInformation*,
   std::size_t step = result.States.size() - 1;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
-    const double time = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    const double increment = this->PeakPressure / this->LoadSteps;
-    const long wanted = std::lround(std::max(0.0, time) / increment);
-    step = std::min(step, static_cast<std::size_t>(std::max(0L, wanted)));
+    step = mitral::LoadStepAt(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()),
+                              this->PeakPressure, this->LoadSteps, step);
   }
   const mitral::ClosureState& state = result.States[step];
-
-  output->ShallowCopy(input);
-  const vtkIdType pointCount = input->GetNumberOfPoints();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(pointCount);
-  mitral::FEModel deformed = this->Solved->Model;
-  auto displacement = NewArray("Displacement", 3, pointCount);
-  for (vtkIdType i = 0; i < pointCount; ++i)
-  {
-    const mitral::Point3& u = state.Displacement[static_cast<std::size_t>(i)];
-    const mitral::Point3 x = this->Solved->Model.Nodes[static_cast<std::size_t>(i)] + u;
-    deformed.Nodes[static_cast<std::size_t>(i)] = x;
-    points->SetPoint(i, x.data());
-    displacement->SetTuple(i, u.data());
-  }
-  output->SetPoints(points);
-  output->GetPointData()->AddArray(displacement);
-
-  const mitral::ClosureMap contact =
-    mitral::MapContact(deformed, this->LeafletThickness, this->CoaptationTolerance);
-  auto gap = NewArray("ContactGap", 1, pointCount);
-  vtkNew<vtkUnsignedCharArray> coapted;
-  coapted->SetName("Coapted");
-  coapted->SetNumberOfTuples(pointCount);
-  for (vtkIdType i = 0; i < pointCount; ++i)
-  {
-    // No opposing surface within reach (or not a leaflet node): NaN, not a number that could
-    // be taken for a gap.
-    const double g = contact.ContactGap[static_cast<std::size_t>(i)];
-    gap->SetValue(i, std::isfinite(g) ? g : std::nan(""));
-    coapted->SetValue(i, contact.Coapted[static_cast<std::size_t>(i)]);
-  }
-  output->GetPointData()->AddArray(gap);
-  output->GetPointData()->AddArray(coapted);
-
-  const vtkIdType cellCount = input->GetNumberOfCells();
-  auto stress = NewArray("MembraneStress", 1, cellCount);
-  auto strain = NewArray("MembraneStrain", 1, cellCount);
-  auto force = NewArray("ChordForce", 1, cellCount);
-  double maxStress = 0.0, maxForce = 0.0;
-  for (vtkIdType e = 0; e < cellCount; ++e)
-  {
-    const std::size_t k = static_cast<std::size_t>(e);
-    stress->SetValue(e, state.MembraneStress[k]);
-    strain->SetValue(e, state.MembraneStrain[k]);
-    force->SetValue(e, state.ChordForce[k]);
-    maxStress = std::max(maxStress, state.MembraneStress[k]);
-    maxForce = std::max(maxForce, state.ChordForce[k]);
-  }
-  output->GetCellData()->AddArray(stress);
-  output->GetCellData()->AddArray(strain);
-  output->GetCellData()->AddArray(force);
-
-  vtkNew<vtkDoubleArray> pressure;
-  pressure->SetName("Pressure");
-  pressure->InsertNextValue(state.Pressure);
-  vtkNew<vtkFieldData> fields;
-  fields->ShallowCopy(input->GetFieldData());
-  fields->AddArray(pressure);
-  output->SetFieldData(fields);
+  const mitral::ClosedValve valve = mitral::WriteClosedValve(
+    input, this->Solved->Model, state, this->LeafletThickness, this->CoaptationTolerance, output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
                                 this->PeakPressure * static_cast<double>(step) / this->LoadSteps);
-
-  std::vector<mitral::ValveMeasure> rows = mitral::MeasureClosure(deformed, contact);
-  rows.insert(rows.end(),
-    { { "MaxMembraneStress", maxStress, "MPa" },
-      { "MaxChordForce", maxForce, "N" },
-      { "Pressure", state.Pressure, "mmHg" },
-      { "Converged", result.Converged ? 1.0 : 0.0, "" },
-      { "PressureReached", result.PressureReached, "mmHg" },
-      { "Iterations", static_cast<double>(result.Iterations), "" },
-      { "ResidualNorm", state.ResidualNorm, "" },
-      { "SolveTime", result.SolveTime, "s" } });
-  mitral::FillMeasureTable(table, rows);
+  mitral::FillClosureTable(valve, state, result, table);
   return 1;
 }
 

@@ -18,6 +18,9 @@
  * (mitral::MeasureClosure: coaptation area, length and heights, regurgitant orifice, tenting,
  * billow, prolapse per segment) and the solver state (Converged, PressureReached, Iterations,
  * ResidualNorm, SolveTime, MaxMembraneStress, MaxChordForce).
+ *
+ * The conversions between the pipeline and the solver (time steps, the arrays of a state, the
+ * table) are in ValveClosureArrays.h.
  */
 #ifndef vtkValveClosure_h
 #define vtkValveClosure_h

@@ -37,6 +37,7 @@ set(filter_tests
   TestChordaeGeneratorFilter
   TestResectionClipFilter
   TestValveMetricsFilter
+  TestValveClosureArrays
   TestBadInputMatrix)
 foreach(test IN LISTS filter_tests)
   add_executable(${test} ${test}.cxx)
