@@ -67,12 +67,19 @@
           swap candidates whose heights are that close.
         </Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="OutputFolder" command="SetParameter"
-        initial_string="OutputFolder" number_of_elements="1" default_values="">
+      <!-- The programmable filter splices every SetParameter string into its script as
+           r'VALUE', which a folder name holding a single quote (or ending in a backslash)
+           breaks. The folder therefore goes to the one string member the filter keeps
+           verbatim without running it: CheckNeedsUpdateScript, only ever run for a live
+           source (a LiveSource hint, which this proxy does not have). Setting it marks the
+           filter modified, so a new folder re-runs the plan; the script reads it back with
+           self.GetCheckNeedsUpdateScript(). -->
+      <StringVectorProperty name="OutputFolder" command="SetCheckNeedsUpdateScript"
+        number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
         <Documentation>
           Folder for plan.csv, plan.png, plan.pvsm and the closed valves (created if needed;
-          the name must not contain a single quote). Empty: a new folder
+          any name, spaces, quotes and backslashes included). Empty: a new folder
           MitralKitPlans/plan-DATE-TIME in the home folder.
         </Documentation>
         <Hints>
@@ -86,10 +93,11 @@
       </IntVectorProperty>
       <StringVectorProperty name="Script" command="SetScript" number_of_elements="1"
         panel_visibility="never"
-        default_values="import os&#10;import sys&#10;from paraview.modules.vtkRemotingCore import vtkPVPluginTracker&#10;tracker = vtkPVPluginTracker.GetInstance()&#10;plugins = [tracker.GetPluginFileName(k) for k in range(tracker.GetNumberOfPlugins()) if tracker.GetPluginName(k) == 'MitralKit']&#10;package = os.path.normpath(os.path.join(os.path.dirname(os.path.realpath(plugins[0])), '..', '..', '..', 'python'))&#10;if package not in sys.path:&#10;    sys.path.insert(0, package)&#10;from mitralkit import plan_repair&#10;plan_repair.plan_filter(self, workers=Workers, resolution=(CircumferentialResolution, RadialResolution), out=OutputFolder, load_steps=LoadSteps)&#10;">
+        default_values="import os&#10;import sys&#10;from paraview.modules.vtkRemotingCore import vtkPVPluginTracker&#10;tracker = vtkPVPluginTracker.GetInstance()&#10;plugins = [tracker.GetPluginFileName(k) for k in range(tracker.GetNumberOfPlugins()) if tracker.GetPluginName(k) == 'MitralKit']&#10;package = os.path.normpath(os.path.join(os.path.dirname(os.path.realpath(plugins[0])), '..', '..', '..', 'python'))&#10;if package not in sys.path:&#10;    sys.path.insert(0, package)&#10;from mitralkit import plan_repair&#10;plan_repair.plan_filter(self, workers=Workers, resolution=(CircumferentialResolution, RadialResolution), out=self.GetCheckNeedsUpdateScript() or '', load_steps=LoadSteps)&#10;">
         <Documentation>
           The filter's script: finds the mitralkit package beside the loaded MitralKit plugin
-          and runs plan_repair.plan_filter on the input.
+          and runs plan_repair.plan_filter on the input, with the integer properties as its
+          parameters and OutputFolder read verbatim from the filter.
         </Documentation>
       </StringVectorProperty>
       <Hints>

@@ -4,8 +4,10 @@ only the plugin loaded (no PYTHONPATH: the filter finds its mitralkit package fr
   ranks 1..15, a P2 repair above no repair, the table equal to the plan.csv it wrote, the state
   and plot written;
 - on the cloud reader itself and on a valve with chordae (60 x 10, 10 load steps): the kind of input is
-  recognised, and the candidates that do not rebuild the chordae close identically on both;
-- on a sphere: an error naming what it got, and an empty table.
+  recognised, and the candidates that do not rebuild the chordae close identically on both; the
+  valve's plan goes to a folder named with a single quote and a space, which receives plan.csv;
+- on a sphere: an error naming what it got, and an empty table; its folder, named with a quote,
+  a space and a backslash, is still the one the planner was given.
 
     pvpython TestPlanRepairFilter.py OUT
 """
@@ -94,8 +96,14 @@ def main():
     _, _, from_cloud = planned(simple, cloud, os.path.join(out, "cloud"), LoadSteps=10, **coarse)
     check_ranking(from_cloud, 15)
     valve = simple.ChordaeGenerator(Input=simple.PointCloudToLeaflet(Input=cloud, **coarse))
-    _, _, from_valve = planned(simple, valve, os.path.join(out, "valve"), LoadSteps=10)
+    quoted = os.path.join(out, "valve's plan")  # OutputFolder reaches the script verbatim
+    _, valve_table, from_valve = planned(simple, valve, quoted, LoadSteps=10)
     check_ranking(from_valve, 15)
+    check(field_text(valve_table, "PlanFolder") == quoted,
+          "PlanFolder %r, not %r" % (field_text(valve_table, "PlanFolder"), quoted))
+    with open(os.path.join(quoted, "plan.csv")) as handle:
+        check(len(list(csv.DictReader(handle))) == 15, "plan.csv in %r lacks rows" % quoted)
+    print("folder %r: 15 candidates and their plan.csv" % os.path.basename(quoted))
     cloud_rows = {r["procedure"]: r for r in from_cloud}
     same = 0
     for row in from_valve:  # no resection: the same valve closes the same way
@@ -116,12 +124,15 @@ def main():
     previous = vtkOutputWindow.GetInstance()
     vtkOutputWindow.SetInstance(caught)
     try:
-        _, table, rows = planned(simple, simple.Sphere(), os.path.join(out, "sphere"))
+        odd = os.path.join(out, "it's a sphere \\ plan")
+        _, table, rows = planned(simple, simple.Sphere(), odd)
     finally:
         vtkOutputWindow.SetInstance(previous)
     message = caught.GetOutput()
     check(table.GetNumberOfRows() == 0, "a sphere gave %d rows" % table.GetNumberOfRows())
     check("Plan Repair:" in message and "PointCloudToLeaflet" in message, "message %r" % message)
+    check("SyntaxError" not in message and os.path.isdir(os.path.join(odd, ".plan")),
+          "the planner did not work in %r: %r" % (odd, message))
     print("sphere: %s" % " ".join(message.split())[:160])
 
 
