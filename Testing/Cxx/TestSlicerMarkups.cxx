@@ -44,7 +44,10 @@ MarkupScalar String(const std::string& text)
   return scalar;
 }
 
-MarkupControlPoint Point(double x, double y, double z, const std::string& label,
+MarkupControlPoint Point(double x,
+                         double y,
+                         double z,
+                         const std::string& label,
                          const std::string& status = "defined")
 {
   MarkupControlPoint point;
@@ -82,8 +85,7 @@ void TestQuoting()
   CHECK(mitral::QuoteNonFiniteTokens("{\"k\": NaN}", inserted) == "{\"k\": \"NaN\"}");
   CHECK((inserted == std::vector<std::size_t>{ 6 }));
   inserted.clear();
-  CHECK(mitral::QuoteNonFiniteTokens("[\"a\\\"NaN\", NaN]", inserted) ==
-        "[\"a\\\"NaN\", \"NaN\"]");
+  CHECK(mitral::QuoteNonFiniteTokens("[\"a\\\"NaN\", NaN]", inserted) == "[\"a\\\"NaN\", \"NaN\"]");
   CHECK((inserted == std::vector<std::size_t>{ 11 }));
   inserted.clear();
   const std::string untouched = "{\"x\": NaNo, \"y\": Infinity2, \"z\": 1 NaN}";
@@ -153,8 +155,9 @@ void TestChoice()
   CHECK(mitral::ChooseMarkup({ "Curve" }, 1, "f.mrk.json", &error) == -1);
   CHECK(error == "MarkupIndex 1 is out of range: f.mrk.json holds 1 markup.");
   CHECK(mitral::ChooseMarkup({ "Line", "Angle" }, -1, "f.mrk.json", &error) == -1);
-  CHECK(Contains(error, "holds no curve, closed curve or point list markup (its markups: Line, "
-                        "Angle)"));
+  CHECK(Contains(error,
+                 "holds no curve, closed curve or point list markup (its markups: Line, "
+                 "Angle)"));
   CHECK(mitral::ChooseMarkup({ "Angle", "Fiducial" }, -1, "f.mrk.json", nullptr) == 1);
 
   CHECK(mitral::MarkupPhrase(2, "ClosedCurve", "Annulus", "a.mrk.json") ==
@@ -165,8 +168,8 @@ void TestChoice()
 void TestFramesAndUnits()
 {
   MarkupDescription markup =
-    Markup("ClosedCurve", { Point(1.0, 2.0, 3.0, "A"), Point(-4.0, 5.5, 0.0, "B"),
-                            Point(0.0, -1.0, 7.0, "C") });
+    Markup("ClosedCurve",
+           { Point(1.0, 2.0, 3.0, "A"), Point(-4.0, 5.5, 0.0, "B"), Point(0.0, -1.0, 7.0, "C") });
   MarkupPoints points;
   std::string error;
 
@@ -202,8 +205,9 @@ void TestFramesAndUnits()
   // An unknown system is refused, named.
   markup.CoordinateSystem = "Xyz";
   CHECK(!mitral::ReadMarkupPoints(markup, Phrase, MarkupFrame::LPS, points, &error));
-  CHECK(error == "The " + Phrase + " has the unknown coordinate system 'XYZ'; Slicer writes LPS "
-                                   "or RAS.");
+  CHECK(error == "The " + Phrase +
+                   " has the unknown coordinate system 'XYZ'; Slicer writes LPS "
+                   "or RAS.");
   markup.CoordinateSystem = "";
   CHECK(!mitral::ReadMarkupPoints(markup, Phrase, MarkupFrame::LPS, points, &error));
   CHECK(Contains(error, "unknown coordinate system ''"));
@@ -215,16 +219,19 @@ void TestPointsAndRefusals()
   std::string error;
 
   // Undefined and missing points are skipped; the others keep the file's order.
-  MarkupDescription curve = Markup(
-    "Curve", { Point(1, 0, 0, "P-1"), Point(9, 9, 9, "P-2", "undefined"), Point(2, 0, 0, "P-3"),
-               Point(9, 9, 9, "P-4", "missing"), Point(3, 0, 0, "P-5") });
+  MarkupDescription curve = Markup("Curve",
+                                   { Point(1, 0, 0, "P-1"),
+                                     Point(9, 9, 9, "P-2", "undefined"),
+                                     Point(2, 0, 0, "P-3"),
+                                     Point(9, 9, 9, "P-4", "missing"),
+                                     Point(3, 0, 0, "P-5") });
   CHECK(mitral::ReadMarkupPoints(curve, Phrase, MarkupFrame::LPS, points, &error));
   CHECK(points.Curve && !points.Closed);
   CHECK((points.Labels == std::vector<std::string>{ "P-1", "P-3", "P-5" }));
   CHECK(points.Positions.size() == 3 && points.Positions[2][0] == 3.0);
-  CHECK(points.Warnings.size() == 1 &&
-        points.Warnings[0] == "Skipped 2 control point(s) of the " + Phrase +
-                                " whose position is undefined.");
+  CHECK(points.Warnings.size() == 1 && points.Warnings[0] == "Skipped 2 control point(s) of the " +
+                                                               Phrase +
+                                                               " whose position is undefined.");
 
   // A curve needs three defined points, a point list one.
   curve.ControlPoints.erase(curve.ControlPoints.begin());
@@ -241,8 +248,8 @@ void TestPointsAndRefusals()
   MarkupDescription bad = Markup("PointList", { Point(1, 2, 3, "F-1"), Point(4, 5, 6, "F-2") });
   bad.ControlPoints[1].Position[1] = String("NaN");
   CHECK(!mitral::ReadMarkupPoints(bad, Phrase, MarkupFrame::LPS, points, &error));
-  CHECK(error == "The control point 1 ('F-2') of the " + Phrase +
-                   " has a non-finite position (4, nan, 6).");
+  CHECK(error ==
+        "The control point 1 ('F-2') of the " + Phrase + " has a non-finite position (4, nan, 6).");
   bad.ControlPoints[1].Position[1] = String("-Infinity");
   CHECK(!mitral::ReadMarkupPoints(bad, Phrase, MarkupFrame::LPS, points, &error));
   CHECK(Contains(error, "non-finite position (4, -inf, 6)"));

@@ -37,9 +37,9 @@ void TestLoadSteps()
   CHECK((mitral::LoadStepPressures(90.0, 3) == std::vector<double>{ 0.0, 30.0, 60.0, 90.0 }));
 
   // The nearest step, never past the last state kept, 0 before the start.
-  CHECK(mitral::LoadStepAt(59.0, 120.0, 20, 20) == 10);  // 59 / 6 = 9.83
-  CHECK(mitral::LoadStepAt(8.9, 120.0, 20, 20) == 1);    // 1.48
-  CHECK(mitral::LoadStepAt(9.1, 120.0, 20, 20) == 2);    // 1.52
+  CHECK(mitral::LoadStepAt(59.0, 120.0, 20, 20) == 10); // 59 / 6 = 9.83
+  CHECK(mitral::LoadStepAt(8.9, 120.0, 20, 20) == 1);   // 1.48
+  CHECK(mitral::LoadStepAt(9.1, 120.0, 20, 20) == 2);   // 1.52
   CHECK(mitral::LoadStepAt(-5.0, 120.0, 20, 20) == 0);
   CHECK(mitral::LoadStepAt(1000.0, 120.0, 20, 20) == 20);
   CHECK(mitral::LoadStepAt(120.0, 120.0, 20, 7) == 7); // the solve stopped at step 7
@@ -97,8 +97,7 @@ void TestClosedValve()
   result.SolveTime = 1.5;
 
   vtkNew<vtkUnstructuredGrid> output;
-  const mitral::ClosedValve valve =
-    mitral::WriteClosedValve(input, model, state, 0.5, 0.1, output);
+  const mitral::ClosedValve valve = mitral::WriteClosedValve(input, model, state, 0.5, 0.1, output);
 
   CHECK(output->GetNumberOfPoints() == 8 && output->GetNumberOfCells() == 3);
   double x[3];
