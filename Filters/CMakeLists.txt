@@ -18,4 +18,8 @@ vtk_module_add_module(MitralKit::Filters
   SOURCES MitralArrays.cxx MitralDeckModel.cxx MitralParallel.cxx MeshTransfer.cxx
   PRIVATE_HEADERS MitralArrays.h MitralDeckModel.h MitralParallel.h MeshTransfer.h)
 vtk_module_link(MitralKit::Filters PRIVATE MitralKit::Core)
+# The JSON side of the markups reader.
+vtk_module_sources(MitralKit::Filters PRIVATE SlicerMarkupsJson.cxx SlicerMarkupsJson.h)
+# The pipeline side of the closure solve: time steps, the closed valve's arrays, its table.
+vtk_module_sources(MitralKit::Filters PRIVATE ValveClosureArrays.cxx ValveClosureArrays.h)
 vtk_module_definitions(MitralKit::Filters PRIVATE MITRALKIT_VERSION="${PROJECT_VERSION}")

@@ -18,6 +18,7 @@ set(core_tests
   TestEdgeToEdgeStitch
   TestSystolicChordLength
   TestAnnuloplastyRing
+  TestSlicerMarkups
   TestShellTopology
   TestBoxGrid)
 foreach(test IN LISTS core_tests)
@@ -37,6 +38,7 @@ set(filter_tests
   TestChordaeGeneratorFilter
   TestResectionClipFilter
   TestValveMetricsFilter
+  TestValveClosureArrays
   TestBadInputMatrix
   TestMeshTransfer)
 foreach(test IN LISTS filter_tests)
