@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MitralDeckModel.h"
 
+#include "DeckModelBuilder.h"
 #include "MitralArrays.h"
 
 #include "vtkCellData.h"
-#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -12,59 +12,47 @@
 #include "vtkPointSet.h"
 #include "vtkUnsignedCharArray.h"
 
-#include <sstream>
-
 namespace mitral
 {
 namespace
 {
-/// The sets of @p attributes named prefix + NAME; with @p rows, tuple rows[k] is entity k.
-void ReadSets(vtkDataSetAttributes* attributes,
-              const char* prefix,
-              std::vector<NamedIdSet>& sets,
-              const std::vector<vtkIdType>* rows = nullptr)
+/// The arrays of @p attributes named @p prefix + NAME, in their order, as 0/1 per tuple.
+std::vector<NamedFlags> CopySets(vtkDataSetAttributes* attributes, const std::string& prefix)
 {
-  const std::string start(prefix);
+  std::vector<NamedFlags> sets;
   for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* array = attributes->GetArray(a);
     const char* name = array ? array->GetName() : nullptr;
-    if (!name || std::string(name).rfind(start, 0) != 0)
+    if (!name || std::string(name).rfind(prefix, 0) != 0)
     {
       continue;
     }
-    NamedIdSet set{ std::string(name).substr(start.size()), {} };
-    const vtkIdType count =
-      rows ? static_cast<vtkIdType>(rows->size()) : array->GetNumberOfTuples();
-    for (vtkIdType k = 0; k < count; ++k)
+    NamedFlags set{ std::string(name).substr(prefix.size()), {} };
+    set.Members.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+    for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
     {
-      if (array->GetComponent(rows ? (*rows)[static_cast<std::size_t>(k)] : k, 0) != 0.0)
-      {
-        set.second.push_back(static_cast<int>(k));
-      }
+      set.Members[static_cast<std::size_t>(k)] = array->GetComponent(k, 0) != 0.0 ? 1 : 0;
     }
     sets.push_back(std::move(set));
   }
+  return sets;
 }
 
-std::vector<Point3> ReadVectors(vtkDataSetAttributes* attributes,
-                                const char* name,
-                                const std::vector<vtkIdType>* rows = nullptr)
+/// The three-component array @p name of @p attributes appended to @p arrays, when there is one.
+void CopyVectors(vtkDataSetAttributes* attributes, const char* name, std::vector<NamedVectors>& arrays)
 {
-  std::vector<Point3> vectors;
   vtkDataArray* array = attributes->GetArray(name);
   if (!array || array->GetNumberOfComponents() != 3)
   {
-    return vectors;
+    return;
   }
-  const vtkIdType count = rows ? static_cast<vtkIdType>(rows->size()) : array->GetNumberOfTuples();
-  vectors.resize(static_cast<std::size_t>(count));
-  for (vtkIdType k = 0; k < count; ++k)
+  NamedVectors vectors{ name, std::vector<Point3>(static_cast<std::size_t>(array->GetNumberOfTuples())) };
+  for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
   {
-    array->GetTuple(rows ? (*rows)[static_cast<std::size_t>(k)] : k,
-                    vectors[static_cast<std::size_t>(k)].data());
+    array->GetTuple(k, vectors.Values[static_cast<std::size_t>(k)].data());
   }
-  return vectors;
+  arrays.push_back(std::move(vectors));
 }
 
 /// The first value of the field-data array @p name, 0 when there is none.
@@ -77,78 +65,45 @@ double FieldValue(vtkPointSet* mesh, const char* name)
 
 bool MakeDeckModel(vtkPointSet* mesh, FEModel& model, std::string* error)
 {
-  model = FEModel();
-  model.HasLandmarks = GetValveLandmarks(mesh->GetFieldData(), model.Landmarks);
-  const vtkIdType points = mesh->GetNumberOfPoints();
-  model.Nodes.resize(static_cast<std::size_t>(points));
-  for (vtkIdType p = 0; p < points; ++p)
+  DeckModelInput input;
+  input.HasLandmarks = GetValveLandmarks(mesh->GetFieldData(), input.Landmarks);
+  input.Points.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
   {
-    mesh->GetPoint(p, model.Nodes[static_cast<std::size_t>(p)].data());
+    mesh->GetPoint(p, input.Points[static_cast<std::size_t>(p)].data());
   }
-  model.Offsets.push_back(0);
+  input.CellOffsets.push_back(0);
   vtkNew<vtkIdList> ids;
-  // Ghost cells are copies of a neighbouring piece's cells: they are not written twice.
-  auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
-    mesh->GetCellData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()));
-  std::vector<vtkIdType> written;
   for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
   {
-    if (ghosts && (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL))
-    {
-      continue;
-    }
-    written.push_back(c);
-    const int type = mesh->GetCellType(c);
-    ElementKind kind;
-    switch (type)
-    {
-      case VTK_TRIANGLE:
-        kind = ElementKind::Triangle;
-        break;
-      case VTK_QUAD:
-        kind = ElementKind::Quad;
-        break;
-      case VTK_LINE:
-        kind = ElementKind::Truss;
-        break;
-      default:
-        if (error)
-        {
-          std::ostringstream msg;
-          msg << "cell " << c << " is a " << vtkCellTypes::GetClassNameFromTypeId(type)
-              << " (VTK type " << type
-              << "); a deck holds triangles (S3R), quads (S4R) and lines (T3D2) only";
-          *error = msg.str();
-        }
-        return false;
-    }
+    input.CellTypes.push_back(mesh->GetCellType(c));
     mesh->GetCellPoints(c, ids);
-    model.Kinds.push_back(kind);
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
-      model.Connectivity.push_back(static_cast<int>(ids->GetId(k)));
+      input.CellConnectivity.push_back(ids->GetId(k));
     }
-    model.Offsets.push_back(static_cast<int>(model.Connectivity.size()));
+    input.CellOffsets.push_back(static_cast<long long>(input.CellConnectivity.size()));
   }
-  ReadSets(mesh->GetPointData(), "NSET_", model.NodeSets);
-  ReadSets(mesh->GetCellData(), "ELSET_", model.ElementSets, &written);
-  model.FiberDirection = ReadVectors(mesh->GetCellData(), "FiberDirection", &written);
-  model.CrossFiberDirection = ReadVectors(mesh->GetCellData(), "CrossFiberDirection", &written);
+  // Ghost cells are copies of a neighbouring piece's cells: they are not written twice.
+  if (auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+        mesh->GetCellData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName())))
+  {
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      input.DuplicateCells.push_back(
+        (ghosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 1 : 0);
+    }
+  }
+  input.NodeSets = CopySets(mesh->GetPointData(), NodeSetArrayPrefix);
+  input.ElementSets = CopySets(mesh->GetCellData(), ElementSetArrayPrefix);
+  CopyVectors(mesh->GetCellData(), FiberDirectionArray, input.CellVectors);
+  CopyVectors(mesh->GetCellData(), CrossFiberDirectionArray, input.CellVectors);
   for (const RepairMotionKind& kind : RepairMotionKinds())
   {
-    // A repair array that moves no node (e.g. passed through from before the repair) is none.
-    std::vector<Point3> motion = ReadVectors(mesh->GetPointData(), kind.ArrayName);
-    for (const Point3& u : motion)
-    {
-      if (u.squaredNorm() > 0.0)
-      {
-        model.*kind.Field = std::move(motion);
-        break;
-      }
-    }
+    CopyVectors(mesh->GetPointData(), kind.ArrayName, input.PointVectors);
   }
-  model.NeochordModulus = FieldValue(mesh, "NeochordModulus");
-  model.NeochordDiameter = FieldValue(mesh, "NeochordDiameter");
-  return true;
+  input.NeochordModulus = FieldValue(mesh, "NeochordModulus");
+  input.NeochordDiameter = FieldValue(mesh, "NeochordDiameter");
+  return BuildDeckModel(input, model, error);
 }
 }

@@ -14,10 +14,12 @@ class vtkPointSet;
 
 namespace mitral
 {
-/// Fills @p model from @p mesh: every point (id + 1 in the deck), triangles / quads / lines as
-/// S3 / S4 / truss elements, NSET_<NAME> and ELSET_<NAME> arrays as sets, FiberDirection,
-/// CrossFiberDirection and SutureDisplacement when present (the last only if it moves a node).
-/// Returns false with a message naming the cell type when a cell cannot be represented.
+/// Fills @p model from @p mesh: copies its points, cells and types, ghost-cell flags, the
+/// NSET_<NAME> and ELSET_<NAME> arrays, FiberDirection, CrossFiberDirection, the repair motions
+/// (SutureDisplacement, StitchDisplacement, AnnulusDisplacement) and the field data the deck
+/// reads into a DeckModelInput, and reads that with BuildDeckModel (DeckModelBuilder.h), which
+/// holds every rule. Returns false with its message (naming the cell and its type, or the array)
+/// when the mesh cannot be represented.
 bool MakeDeckModel(vtkPointSet* mesh, FEModel& model, std::string* error);
 }
 

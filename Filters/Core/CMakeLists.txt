@@ -10,6 +10,7 @@ add_library(MitralKitCore STATIC
   LeafletMesh.cxx
   MeshQuality.cxx
   AbaqusDeck.cxx CalculixDeck.cxx DeckSections.cxx DeckValidation.cxx
+  DeckModelBuilder.cxx
   ChordaeTopology.cxx
   ChordaeBuilder.cxx
   ChordaeEditing.cxx
