@@ -18,7 +18,8 @@ set(core_tests
   TestEdgeToEdgeStitch
   TestSystolicChordLength
   TestAnnuloplastyRing
-  TestShellTopology)
+  TestShellTopology
+  TestDeckModelBuilder)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)
