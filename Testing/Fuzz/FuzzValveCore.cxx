@@ -3,7 +3,8 @@
 // NaN, infinities, huge, tiny and coincident coordinates all occur), which is driven through
 // the whole chain the filters run: cloud -> spline surface -> leaflet mesh and measures ->
 // chordae on the intact free edge -> a box or wedge resection with suture pairing -> chordae
-// on the repaired free edge -> FEModel -> Abaqus and CalculiX decks -> valve measures, then,
+// on the repaired free edge -> the filters' arrays -> FEModel (BuildDeckModel, the core of
+// MitralDeckModel) -> Abaqus and CalculiX decks -> valve measures, then,
 // as the input's last byte chooses, the closure solve and the Slicer import (FuzzRepairs.h).
 // The same bytes are also parsed as a CalculiX .frd result file.
 //
@@ -21,8 +22,8 @@
 #include "AbaqusDeck.h"
 #include "ChordaeBuilder.h"
 #include "ChordaeTopology.h"
+#include "DeckModelBuilder.h"
 #include "DeckOptions.h"
-#include "FEModel.h"
 #include "FrdResults.h"
 #include "FuzzRepairs.h"
 #include "LeafletBuilder.h"
@@ -40,7 +41,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -48,9 +48,9 @@
 
 namespace
 {
+using mitral::Pi;
 using mitral::Point3;
 
-constexpr double Pi = 3.14159265358979323846;
 constexpr int MaxCloudPoints = 2048;
 constexpr int MaxCircumferential = 32;
 constexpr int MaxRadial = 12;
@@ -135,7 +135,8 @@ Point3 ValveShape(int column, int columns, int row, int rows)
 }
 
 /// A shell surface over its own node list: faces, per-node annulus / free-edge membership and
-/// per-face parent element of the leaflet mesh.
+/// per-face parent element of the leaflet mesh; after a resection also the suture displacement
+/// of each node (empty otherwise).
 struct Shells
 {
   std::vector<Point3> Nodes;
@@ -143,6 +144,7 @@ struct Shells
   std::vector<int> Parents;
   std::vector<char> Annulus;
   std::vector<char> FreeEdge;
+  std::vector<Point3> SutureDisplacement;
 };
 
 struct ChordaeInput
@@ -217,6 +219,8 @@ Shells KeptShells(const mitral::ResectionResult& result, std::vector<int>& newId
 {
   const mitral::SurfaceCut& cut = result.Cut;
   Require(result.KeptNode.size() == cut.Nodes.size(), "Resect: KeptNode does not cover every node");
+  Require(result.SutureDisplacement.size() == cut.Nodes.size(),
+          "Resect: SutureDisplacement does not cover every node");
   for (const std::vector<double>* set : { &result.Annulus, &result.FreeEdge })
   {
     Require(set->size() == cut.Nodes.size(), "Resect: a carried set does not cover every node");
@@ -239,6 +243,7 @@ Shells KeptShells(const mitral::ResectionResult& result, std::vector<int>& newId
       shells.Nodes.push_back(cut.Nodes[p]);
       shells.Annulus.push_back(result.Annulus[p] != 0.0);
       shells.FreeEdge.push_back(result.FreeEdge[p] != 0.0);
+      shells.SutureDisplacement.push_back(result.SutureDisplacement[p]);
     }
   }
   for (const mitral::CutFace& face : cut.Kept)
@@ -598,94 +603,151 @@ Shells Resect(const Header& h,
   return kept;
 }
 
-/// The FE model of @p surface and @p chordae (when @p withChordae) as MitralDeckModel reads the
-/// filters' output: the nodes, shells, trusses, sets, material axes and suture displacements.
-mitral::FEModel MakeModel(const Shells& surface,
-                          const mitral::LeafletMesh& mesh,
-                          const mitral::Chordae* chordae,
-                          const mitral::SutureSides* sides)
+/// The arrays the filters leave on the repaired valve, as plain arrays: vtkPointCloudToLeaflet's
+/// NSET_ANNULUS, NSET_FREE_EDGE, ELSET_ANTERIOR, ELSET_POSTERIOR, ELSET_A1 ... ELSET_P3 and
+/// material axes, vtkResectionClip's NSET_CUT_EDGE_1 / _2 and SutureDisplacement (when it
+/// paired the sides), then vtkChordaeGenerator's trusses (after the shells, their nodes after
+/// the leaflet's), NSET_PAPILLARY_1 / _2, ELSET_CHORDAE_MAIN / _SUB and zero axes on trusses.
+mitral::DeckModelInput DeckInput(const Shells& surface,
+                                 const mitral::LeafletMesh& mesh,
+                                 const mitral::Chordae* chordae,
+                                 const mitral::SutureSides* sides)
 {
-  mitral::FEModel model;
-  model.Nodes = surface.Nodes;
+  mitral::DeckModelInput input;
+  input.Points = surface.Nodes;
   if (chordae)
   {
-    model.Nodes.insert(model.Nodes.end(), chordae->NewNodes.begin(), chordae->NewNodes.end());
+    input.Points.insert(input.Points.end(), chordae->NewNodes.begin(), chordae->NewNodes.end());
   }
-  model.Offsets.push_back(0);
-  std::map<std::string, std::vector<int>> elementSets;
-  for (std::size_t f = 0; f < surface.Faces.size(); ++f)
-  {
-    const std::vector<int>& face = surface.Faces[f];
-    const auto parent = static_cast<std::size_t>(surface.Parents[f]);
-    model.Kinds.push_back(face.size() == 4 ? mitral::ElementKind::Quad
-                                           : mitral::ElementKind::Triangle);
-    model.Connectivity.insert(model.Connectivity.end(), face.begin(), face.end());
-    model.Offsets.push_back(static_cast<int>(model.Connectivity.size()));
-    model.FiberDirection.push_back(mesh.FiberDirection[parent]);
-    model.CrossFiberDirection.push_back(mesh.CrossFiberDirection[parent]);
-    const mitral::Segment segment = mesh.Segments[parent];
-    const int id = static_cast<int>(f);
-    elementSets[mitral::IsAnterior(segment) ? "ANTERIOR" : "POSTERIOR"].push_back(id);
-    elementSets[mitral::SegmentName(segment)].push_back(id);
-  }
+  const std::size_t points = input.Points.size();
+  const std::size_t shells = surface.Faces.size();
+  std::size_t trusses = 0;
   if (chordae)
   {
     for (const mitral::Chord& chord : chordae->Chords)
     {
-      for (std::size_t k = 0; k + 1 < chord.Nodes.size(); ++k)
-      {
-        const int id =
-          model.AddElement(mitral::ElementKind::Truss, { chord.Nodes[k], chord.Nodes[k + 1] });
-        model.FiberDirection.push_back(Point3::Zero());
-        model.CrossFiberDirection.push_back(Point3::Zero());
-        elementSets[chord.Main ? "CHORDAE_MAIN" : "CHORDAE_SUB"].push_back(id);
-      }
+      trusses += chord.Nodes.size() - 1;
     }
   }
-  std::vector<int> annulusIds;
-  std::vector<int> freeEdgeIds;
+  const std::size_t cells = shells + trusses;
+  // Room for every set first: the references below stay valid.
+  input.NodeSets.reserve(6);
+  input.ElementSets.reserve(4 + mitral::SegmentCount);
+  auto pointSet = [&](const char* name) -> std::vector<unsigned char>&
+  {
+    input.NodeSets.push_back({ name, std::vector<unsigned char>(points, 0) });
+    return input.NodeSets.back().Members;
+  };
+  auto cellSet = [&](const std::string& name) -> std::vector<unsigned char>&
+  {
+    input.ElementSets.push_back({ name, std::vector<unsigned char>(cells, 0) });
+    return input.ElementSets.back().Members;
+  };
+  std::vector<unsigned char>& annulus = pointSet("ANNULUS");
+  std::vector<unsigned char>& freeEdge = pointSet("FREE_EDGE");
   for (std::size_t p = 0; p < surface.Nodes.size(); ++p)
   {
-    if (surface.Annulus[p])
-    {
-      annulusIds.push_back(static_cast<int>(p));
-    }
-    if (surface.FreeEdge[p])
-    {
-      freeEdgeIds.push_back(static_cast<int>(p));
-    }
+    annulus[p] = surface.Annulus[p] ? 1 : 0;
+    freeEdge[p] = surface.FreeEdge[p] ? 1 : 0;
   }
-  model.NodeSets = { { "ANNULUS", annulusIds }, { "FREE_EDGE", freeEdgeIds } };
-  if (chordae)
+  input.CellVectors = { { mitral::FiberDirectionArray, {} },
+                        { mitral::CrossFiberDirectionArray, {} } };
+  std::vector<Point3>& fibre = input.CellVectors[0].Values;
+  std::vector<Point3>& crossFibre = input.CellVectors[1].Values;
+  std::vector<unsigned char>& anterior = cellSet("ANTERIOR");
+  std::vector<unsigned char>& posterior = cellSet("POSTERIOR");
+  std::vector<std::vector<unsigned char>*> segments;
+  for (int s = 0; s < mitral::SegmentCount; ++s)
   {
-    model.NodeSets.push_back({ "PAPILLARY_1", { chordae->TipNodes[0] } });
-    model.NodeSets.push_back({ "PAPILLARY_2", { chordae->TipNodes[1] } });
+    segments.push_back(&cellSet(mitral::SegmentName(static_cast<mitral::Segment>(s))));
+  }
+  for (std::size_t f = 0; f < shells; ++f)
+  {
+    const std::vector<int>& face = surface.Faces[f];
+    const auto parent = static_cast<std::size_t>(surface.Parents[f]);
+    input.CellTypes.push_back(face.size() == 4 ? mitral::DeckQuad : mitral::DeckTriangle);
+    if (input.CellOffsets.empty())
+    {
+      input.CellOffsets.push_back(0);
+    }
+    input.CellConnectivity.insert(input.CellConnectivity.end(), face.begin(), face.end());
+    input.CellOffsets.push_back(static_cast<long long>(input.CellConnectivity.size()));
+    fibre.push_back(mesh.FiberDirection[parent]);
+    crossFibre.push_back(mesh.CrossFiberDirection[parent]);
+    const mitral::Segment segment = mesh.Segments[parent];
+    (mitral::IsAnterior(segment) ? anterior : posterior)[f] = 1;
+    (*segments[static_cast<std::size_t>(segment)])[f] = 1;
   }
   if (sides)
   {
-    // Each sutured node moves halfway to its partner.
-    model.SutureDisplacement.assign(model.Nodes.size(), Point3::Zero());
+    std::vector<unsigned char>& side1 = pointSet("CUT_EDGE_1");
+    std::vector<unsigned char>& side2 = pointSet("CUT_EDGE_2");
     for (std::size_t k = 0; k < sides->Side1.size(); ++k)
     {
-      const auto a = static_cast<std::size_t>(sides->Side1[k]);
-      const auto b = static_cast<std::size_t>(sides->Side2[k]);
-      const Point3 middle = 0.5 * (model.Nodes[a] + model.Nodes[b]);
-      model.SutureDisplacement[a] = middle - model.Nodes[a];
-      model.SutureDisplacement[b] = middle - model.Nodes[b];
+      side1[static_cast<std::size_t>(sides->Side1[k])] = 1;
+      side2[static_cast<std::size_t>(sides->Side2[k])] = 1;
     }
-    model.NodeSets.push_back({ "CUT_EDGE_1", sides->Side1 });
-    model.NodeSets.push_back({ "CUT_EDGE_2", sides->Side2 });
+    std::vector<Point3> suture(points, Point3::Zero());
+    std::copy(surface.SutureDisplacement.begin(), surface.SutureDisplacement.end(), suture.begin());
+    input.PointVectors.push_back({ "SutureDisplacement", std::move(suture) });
   }
-  for (const auto& set : elementSets)
+  if (chordae)
   {
-    model.ElementSets.push_back(set);
+    std::vector<unsigned char>& tip1 = pointSet("PAPILLARY_1");
+    std::vector<unsigned char>& tip2 = pointSet("PAPILLARY_2");
+    tip1[static_cast<std::size_t>(chordae->TipNodes[0])] = 1;
+    tip2[static_cast<std::size_t>(chordae->TipNodes[1])] = 1;
+    std::vector<unsigned char>& mainSet = cellSet("CHORDAE_MAIN");
+    std::vector<unsigned char>& subSet = cellSet("CHORDAE_SUB");
+    for (const mitral::Chord& chord : chordae->Chords)
+    {
+      for (std::size_t k = 0; k + 1 < chord.Nodes.size(); ++k)
+      {
+        (chord.Main ? mainSet : subSet)[input.CellTypes.size()] = 1;
+        input.AddCell(mitral::DeckLine, { chord.Nodes[k], chord.Nodes[k + 1] });
+        fibre.push_back(Point3::Zero());
+        crossFibre.push_back(Point3::Zero());
+      }
+    }
   }
+  return input;
+}
+
+/// The FE model of @p surface and @p chordae (when given) through mitral::BuildDeckModel, the
+/// core MakeDeckModel calls on the filters' output; it must take the arrays the filters write.
+mitral::FEModel MakeModel(const mitral::DeckModelInput& input)
+{
+  mitral::FEModel model;
+  std::string error;
+  Require(mitral::BuildDeckModel(input, model, &error),
+          "BuildDeckModel refused the arrays the filters write");
+  Require(model.GetNumberOfNodes() == static_cast<int>(input.Points.size()) &&
+            model.GetNumberOfElements() == static_cast<int>(input.CellTypes.size()),
+          "BuildDeckModel lost nodes or elements");
   return model;
 }
 
-/// Deck options from the flags, then (by flag) mutated options and a corrupted model, so that
-/// the deck validation sees bad input too.
-void MutateAndWriteDecks(ByteReader& in, const Header& h, mitral::FEModel model)
+/// The same corruption of a point id on the arrays: BuildDeckModel must refuse it, naming it,
+/// exactly when it lies out of range.
+void CheckCorruptInput(const mitral::DeckModelInput& input, std::size_t at, int id)
+{
+  mitral::DeckModelInput corrupt = input;
+  corrupt.CellConnectivity[at] = id;
+  mitral::FEModel model;
+  std::string error;
+  const bool inRange = id >= 0 && static_cast<std::size_t>(id) < input.Points.size();
+  Require(mitral::BuildDeckModel(corrupt, model, &error) == inRange,
+          "BuildDeckModel took a point id out of range, or refused one in range");
+  Require(inRange || (!error.empty() && model.Nodes.empty()),
+          "BuildDeckModel refused a point id without a message or left a model");
+}
+
+/// Deck options from the flags, then (by flag) mutated options and a corrupted model (and the
+/// same corruption of its arrays), so that the deck validation sees bad input too.
+void MutateAndWriteDecks(ByteReader& in,
+                         const Header& h,
+                         const mitral::DeckModelInput& input,
+                         mitral::FEModel model)
 {
   mitral::DeckOptions options;
   options.Fixity =
@@ -724,6 +786,7 @@ void MutateAndWriteDecks(ByteReader& in, const Header& h, mitral::FEModel model)
     const int low = in.U8();
     const int at = (low | in.U8() << 8) % static_cast<int>(model.Connectivity.size());
     model.Connectivity[static_cast<std::size_t>(at)] = in.S16();
+    CheckCorruptInput(input, static_cast<std::size_t>(at), model.Connectivity[static_cast<std::size_t>(at)]);
     std::string name;
     for (int k = in.U8() % 6; k > 0; --k)
     {
@@ -774,14 +837,15 @@ void RunChain(ByteReader& in, unsigned laterSteps, TailReader tail)
   const Shells surface = Resect(h, mesh, sides, paired);
   mitral::Chordae chordae;
   const bool withChordae = AddChordae(surface, chordaeInput, chordae);
-  const mitral::FEModel model =
-    MakeModel(surface, mesh, withChordae ? &chordae : nullptr, paired ? &sides : nullptr);
+  const mitral::DeckModelInput deckInput =
+    DeckInput(surface, mesh, withChordae ? &chordae : nullptr, paired ? &sides : nullptr);
+  const mitral::FEModel model = MakeModel(deckInput);
   // MeasureValve takes a model as the chain makes it (it does not check ids): before mutation.
   for (const mitral::ValveMeasure& measure : mitral::MeasureValve(model))
   {
     Require(!measure.Name.empty(), "MeasureValve returned an unnamed measure");
   }
-  MutateAndWriteDecks(in, h, model);
+  MutateAndWriteDecks(in, h, deckInput, model);
   const std::vector<std::vector<Point3>> motions = fuzzrepairs::FuzzProcedures(
     model, laterSteps >> 8, [&tail]() { return tail.U8(); }, Require);
   if (laterSteps & fuzzrepairs::Closure)
