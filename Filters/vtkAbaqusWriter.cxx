@@ -18,11 +18,6 @@
 
 vtkStandardNewMacro(vtkAbaqusWriter);
 
-namespace
-{
-constexpr double MegapascalPerMmHg = 1.33322e-4;
-}
-
 vtkAbaqusWriter::vtkAbaqusWriter()
   : Options(new mitral::DeckOptions)
 {
@@ -119,7 +114,7 @@ void vtkAbaqusWriter::SetSubChordae(double modulus, double poisson, double area)
 
 void vtkAbaqusWriter::SetPeakSystolicPressure(double mmHg)
 {
-  this->Options->PeakSystolicPressure = mmHg * MegapascalPerMmHg;
+  this->Options->PeakSystolicPressure = mmHg * mitral::MegapascalPerMmHg;
   this->Modified();
 }
 
@@ -273,7 +268,7 @@ void vtkAbaqusWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SubChordae: " << o.SubChordae.YoungsModulus << " " << o.SubChordae.PoissonRatio
      << " " << o.SubChordae.Area << "\n";
   os << indent << "MassDampingAlpha: " << o.MassDampingAlpha << " 1/s\n";
-  os << indent << "PeakSystolicPressure: " << o.PeakSystolicPressure / MegapascalPerMmHg
+  os << indent << "PeakSystolicPressure: " << o.PeakSystolicPressure / mitral::MegapascalPerMmHg
      << " mmHg (" << o.PeakSystolicPressure << " MPa)\n";
   os << indent << "PressureCurve (" << o.PressureCurve.size() << " points, time s, fraction):";
   for (const mitral::PressurePoint& p : o.PressureCurve)

@@ -21,12 +21,6 @@ double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 }
 }
 
-double WrapTwoPi(double radians)
-{
-  const double wrapped = std::fmod(radians, 2.0 * Pi);
-  return wrapped < 0.0 ? wrapped + 2.0 * Pi : wrapped;
-}
-
 bool AnnulusCurve::Build(const std::vector<Point3>& points, std::string* error)
 {
   const auto fail = [error](const std::string& message)

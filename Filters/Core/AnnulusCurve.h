@@ -60,9 +60,6 @@ private:
                                  const Eigen::Vector2d& along,
                                  bool farthest) const;
 };
-
-/// @p radians wrapped into [0, 2π).
-double WrapTwoPi(double radians);
 }
 
 #endif

@@ -11,6 +11,8 @@
 #ifndef MitralKit_DeckOptions_h
 #define MitralKit_DeckOptions_h
 
+#include "Geometry.h"
+
 #include <string>
 #include <vector>
 
@@ -124,10 +126,10 @@ struct DeckOptions
   /// Mass-proportional damping alpha (1/s) standing in for blood (thesis §4.2, after Rim et
   /// al. 2013 [6], value not given). Assumption: 100 / s.
   double MassDampingAlpha = 100.0;
-  /// Peak systolic transvalvular pressure, 120 mmHg in MPa (1 mmHg = 1.33322e-4 MPa). The
+  /// Peak systolic transvalvular pressure, 120 mmHg in MPa (MegapascalPerMmHg). The
   /// thesis (§2.4) quotes about 110 mmHg; 120 mmHg, the upper end of the usual 100-120 mmHg
   /// range, is an assumption.
-  double PeakSystolicPressure = 120.0 * 1.33322e-4;
+  double PeakSystolicPressure = 120.0 * MegapascalPerMmHg;
   /// One 0.8 s cycle from end-diastole, piecewise linear, fractions of the peak: the curve of
   /// alexkaiser/heart_valves, check_pressure_curve.m (+10 mmHg atrial during diastole,
   /// -100 mmHg during systole; opening 0.08 s, diastole 0.5 s, closing 0.02 s, systole 0.2 s),

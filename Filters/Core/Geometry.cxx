@@ -23,6 +23,12 @@ double WrapRadians(double radians)
   return radians - 2.0 * Pi * std::round(radians / (2.0 * Pi));
 }
 
+double WrapTwoPi(double radians)
+{
+  const double wrapped = std::fmod(radians, 2.0 * Pi);
+  return wrapped < 0.0 ? wrapped + 2.0 * Pi : wrapped;
+}
+
 double AngleAbout(const Point3& p, const Point3& centre, const Point3& axis, const Point3& zero)
 {
   const Point3 e1 = (zero - zero.dot(axis) * axis).normalized();

@@ -27,6 +27,9 @@ double WrapDegrees(double degrees);
 /// @p radians wrapped into (-π, π].
 double WrapRadians(double radians);
 
+/// @p radians wrapped into [0, 2π).
+double WrapTwoPi(double radians);
+
 /// Angle of @p p about @p axis through @p centre, measured from the direction @p zero projected
 /// onto the plane normal to the axis, counter-clockwise (radians, in (-π, π]).
 double AngleAbout(const Point3& p, const Point3& centre, const Point3& axis, const Point3& zero);

@@ -13,7 +13,7 @@ namespace mitral
 {
 namespace
 {
-constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
+constexpr double DegreesToRadians = Pi / 180.0;
 
 using Edge = ShellTopology::Edge;
 Edge Key(int a, int b)

@@ -10,7 +10,7 @@
 
 namespace mitraltest
 {
-constexpr double Pi = 3.14159265358979323846;
+using mitral::Pi;
 
 struct AnalyticValve
 {

@@ -536,7 +536,7 @@ int main(int argc, char* argv[])
           v[r] += frame->GetComponent(0, 4 * r + c) * x[c];
         }
       }
-      const double theta = std::atan2(v[1], v[0]) * 180.0 / 3.14159265358979323846;
+      const double theta = std::atan2(v[1], v[0]) * 180.0 / mitral::Pi;
       expected += freeEdge->GetComponent(p, 0) == 1.0 && std::fabs(theta) <= 15.0;
     }
   }

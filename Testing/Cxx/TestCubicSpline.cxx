@@ -13,7 +13,7 @@ using mitral::Point3;
 
 namespace
 {
-const double Pi = 3.14159265358979323846;
+using mitral::Pi;
 
 std::vector<Point3> Circle(int count, double radius)
 {

@@ -267,7 +267,7 @@ void TestBadInput()
     vtkNew<vtkPoints> points;
     for (int c = 0; c < 36; ++c)
     {
-      const double theta = 2.0 * 3.14159265358979 * c / 36.0;
+      const double theta = 2.0 * mitral::Pi * c / 36.0;
       for (int r = 0; r < 10; ++r)
       {
         const double radius = 15.0 - 0.6 * r;

@@ -83,7 +83,7 @@ void SetA2Wedge(vtkResectionClip* clip,
   Point3 w = -Point3::UnitZ();
   w = (w - w.dot(d) * d).normalized();
   const Point3 l = Point3::UnitY();
-  const double a = halfAngleDegrees * 3.14159265358979323846 / 180.0;
+  const double a = halfAngleDegrees * mitral::Pi / 180.0;
   const Point3 n1 = -l * std::cos(a) + w * std::sin(a);
   const Point3 n2 = l * std::cos(a) + w * std::sin(a);
   clip->SetTechniqueToTriangular();
