@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ChordaeTopology.h"
 
+#include "ShellTopology.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -18,60 +20,86 @@ std::vector<FreeEdgePiece> OrderFreeEdge(const std::vector<int>& freeEdgeNodes,
                                          const Point3& axis,
                                          const Point3& zeroDirection)
 {
-  std::map<int, std::vector<int>> neighbours;
+  auto theta = [&](int id)
+  { return AngleAbout(points[static_cast<std::size_t>(id)], centre, axis, zeroDirection); };
+  // The free edge's chains: open ones from their lower-numbered end, in the order of that end,
+  // then closed ones (ShellTopology::Chains walks each edge once).
+  const std::vector<std::vector<int>> chains = ShellTopology::Chains(edges);
+  std::map<int, int> degree;
   for (int id : freeEdgeNodes)
   {
-    neighbours[id];
+    degree[id];
   }
   for (const auto& edge : edges)
   {
-    neighbours[edge.first].push_back(edge.second);
-    neighbours[edge.second].push_back(edge.first);
+    ++degree[edge.first];
+    ++degree[edge.second];
   }
-  auto theta = [&](int id)
-  { return AngleAbout(points[static_cast<std::size_t>(id)], centre, axis, zeroDirection); };
-  std::set<int> visited;
+  // Every node lands in one piece. Where the free edge branches (pieces that meet at a node),
+  // the node stays in the first chain that reaches it, and a later chain through it is split
+  // there, so each piece runs along free-edge edges and no node gets two chords.
+  std::set<int> placed;
   std::vector<FreeEdgePiece> pieces;
-  auto walk = [&](int start)
+  auto place = [&](const std::vector<int>& chain, bool closed)
   {
-    FreeEdgePiece piece;
-    int previous = -1;
-    int current = start;
-    while (current >= 0 && !visited.count(current))
+    const std::size_t n = closed ? chain.size() - 1 : chain.size();
+    std::size_t start = 0;
+    if (closed)
     {
-      visited.insert(current);
-      piece.Nodes.push_back(current);
-      int next = -1;
-      for (int candidate : neighbours[current])
+      // A closed chain cut at a node placed before: start after that node, so the run that
+      // wraps round the chain's first node stays one piece.
+      for (std::size_t k = 0; k < n; ++k)
       {
-        if (candidate != previous && !visited.count(candidate))
+        if (placed.count(chain[k]))
         {
-          next = candidate;
+          start = k + 1;
+          closed = false;
           break;
         }
       }
-      previous = current;
-      current = next;
     }
-    return piece;
-  };
-  // Open pieces first: start at their ends (nodes with a single neighbour).
-  for (const auto& entry : neighbours)
-  {
-    if (entry.second.size() <= 1 && !visited.count(entry.first))
+    FreeEdgePiece piece;
+    auto flush = [&]()
     {
-      pieces.push_back(walk(entry.first));
+      if (!piece.Nodes.empty())
+      {
+        pieces.push_back(std::move(piece));
+      }
+      piece = FreeEdgePiece();
+    };
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const int id = chain[(start + j) % n];
+      if (!placed.insert(id).second)
+      {
+        flush();
+        continue;
+      }
+      piece.Nodes.push_back(id);
+    }
+    piece.Closed = closed;
+    flush();
+  };
+  // Open chains and the nodes on no free-edge edge (single-node pieces) by their first node,
+  // then the closed chains.
+  std::size_t next = 0;
+  for (const auto& entry : degree)
+  {
+    for (; next < chains.size() && degree[chains[next].front()] == 1 &&
+           chains[next].front() < entry.first;
+         ++next)
+    {
+      place(chains[next], false);
+    }
+    if (entry.second == 0)
+    {
+      place({ entry.first }, false);
     }
   }
-  // What is left are closed loops.
-  for (const auto& entry : neighbours)
+  for (; next < chains.size(); ++next)
   {
-    if (!visited.count(entry.first))
-    {
-      FreeEdgePiece loop = walk(entry.first);
-      loop.Closed = loop.Nodes.size() > 2;
-      pieces.push_back(std::move(loop));
-    }
+    const std::vector<int>& chain = chains[next];
+    place(chain, chain.size() > 3 && chain.front() == chain.back());
   }
   for (FreeEdgePiece& piece : pieces)
   {
@@ -84,9 +112,7 @@ std::vector<FreeEdgePiece> OrderFreeEdge(const std::vector<int>& freeEdgeNodes,
     double sweep = 0.0;
     for (std::size_t k = 0; k + 1 < n; ++k)
     {
-      double step = theta(piece.Nodes[k + 1]) - theta(piece.Nodes[k]);
-      step -= 2.0 * Pi * std::round(step / (2.0 * Pi));
-      sweep += step;
+      sweep += WrapRadians(theta(piece.Nodes[k + 1]) - theta(piece.Nodes[k]));
     }
     if (sweep < 0.0)
     {

@@ -30,10 +30,14 @@ struct FreeEdgePiece
   bool Closed = false;
 };
 
-/// Orders free-edge nodes into pieces from the mesh edges that join two of them.
-/// Each piece runs counter-clockwise about @p axis through @p centre; a closed piece starts at
-/// the node nearest to the direction @p zeroDirection (θ = 0). Nodes on no such edge become
-/// single-node pieces.
+/// Orders free-edge nodes into pieces from the mesh edges that join two of them, along the
+/// chains ShellTopology::Chains makes of those edges. Each piece runs counter-clockwise about
+/// @p axis through @p centre; a closed piece starts at the node nearest to the direction
+/// @p zeroDirection (θ = 0); pieces come in the order of their first node's angle. Nodes on no
+/// such edge become single-node pieces. Where the free edge branches (two pieces of leaflet
+/// meeting at one node), every node still lands in exactly one piece, and so gets one chord:
+/// the node stays in the first chain that reaches it, and a later chain through it is split
+/// there into open pieces that leave it out.
 std::vector<FreeEdgePiece> OrderFreeEdge(const std::vector<int>& freeEdgeNodes,
                                          const std::vector<std::pair<int, int>>& edges,
                                          const std::vector<Point3>& points,

@@ -15,8 +15,6 @@ using namespace mitral;
 
 namespace
 {
-const double Pi = 3.14159265358979323846;
-
 std::vector<Point3> Ring(int count, double radius, double z)
 {
   std::vector<Point3> points;
@@ -179,6 +177,97 @@ void TestOrdering()
   CHECK(pieces[0].Nodes.front() == 21 && pieces[0].Nodes.back() == 30); // counter-clockwise
 }
 
+/// Every node of @p nodes in exactly one piece, each piece along edges of @p edges.
+void CheckPartition(const std::vector<FreeEdgePiece>& pieces,
+                    const std::vector<int>& nodes,
+                    const std::vector<std::pair<int, int>>& edges)
+{
+  std::map<int, int> seen;
+  for (const FreeEdgePiece& piece : pieces)
+  {
+    for (std::size_t k = 0; k < piece.Nodes.size(); ++k)
+    {
+      ++seen[piece.Nodes[k]];
+      const std::size_t next = k + 1 < piece.Nodes.size() ? k + 1 : 0;
+      if (next == 0 && !piece.Closed)
+      {
+        continue;
+      }
+      const int a = piece.Nodes[k];
+      const int b = piece.Nodes[next];
+      CHECK(std::count(edges.begin(), edges.end(), std::make_pair(a, b)) +
+              std::count(edges.begin(), edges.end(), std::make_pair(b, a)) ==
+            1);
+    }
+  }
+  CHECK(seen.size() == nodes.size());
+  for (int id : nodes)
+  {
+    CHECK(seen[id] == 1);
+  }
+}
+
+void TestBranchingFreeEdge()
+{
+  // Two open pieces of free edge on a ring of 24 nodes, nodes 2 ... 10 and 10 ... 18, meeting at
+  // node 10, which also starts a spur 10-20-21 (three pieces meeting at one node); node 23 lies
+  // on no free-edge edge.
+  const std::vector<Point3> points = Ring(24, 10.0, 0.0);
+  std::vector<std::pair<int, int>> edges;
+  for (int k = 2; k < 18; ++k)
+  {
+    edges.emplace_back(k, k + 1);
+  }
+  edges.emplace_back(10, 20);
+  edges.emplace_back(20, 21);
+  std::vector<int> nodes;
+  for (int k = 2; k <= 18; ++k)
+  {
+    nodes.push_back(k);
+  }
+  for (int k : { 20, 21, 23 })
+  {
+    nodes.push_back(k);
+  }
+  const std::vector<FreeEdgePiece> pieces =
+    OrderFreeEdge(nodes, edges, points, Point3::Zero(), Point3::UnitZ(), Point3::UnitX());
+  CheckPartition(pieces, nodes, edges);
+  // The branch node stays in the first chain that reaches it (from node 2, the lowest end, on
+  // to 18); the spur is left without it: 20-21, oriented counter-clockwise. Pieces by their
+  // first node's angle.
+  CHECK(pieces.size() == 3u);
+  CHECK(pieces[0].Nodes.size() == 17u && pieces[0].Nodes.front() == 2 &&
+        pieces[0].Nodes.back() == 18 && !pieces[0].Closed);
+  CHECK(pieces[1].Nodes == std::vector<int>({ 20, 21 }) && !pieces[1].Closed);
+  CHECK(pieces[2].Nodes == std::vector<int>({ 23 }));
+  // Every free-edge node gets one chord.
+  ChordaeParameters parameters = Defaults();
+  parameters.MainChordGroupSize = 3;
+  const Chordae chordae = BuildChordae(points, pieces, parameters);
+  std::map<int, int> served;
+  for (const Chord& chord : chordae.Chords)
+  {
+    ++served[chord.Main ? chord.Nodes.front() : chord.Nodes.back()];
+  }
+  CHECK(served.size() == nodes.size());
+  for (int id : nodes)
+  {
+    CHECK(served[id] == 1);
+  }
+
+  // Two closed loops sharing node 0 (a figure of eight): the first loop stays closed, the
+  // second becomes one open piece without the shared node.
+  std::vector<std::pair<int, int>> eight = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 },
+                                             { 0, 13 }, { 13, 14 }, { 14, 15 }, { 15, 0 } };
+  const std::vector<int> eightNodes = { 0, 1, 2, 3, 13, 14, 15 };
+  const std::vector<FreeEdgePiece> loops =
+    OrderFreeEdge(eightNodes, eight, points, Point3::Zero(), Point3::UnitZ(), Point3::UnitX());
+  CheckPartition(loops, eightNodes, eight);
+  CHECK(loops.size() == 2u);
+  CHECK(loops[0].Closed && loops[0].Nodes == std::vector<int>({ 0, 1, 2, 3 }));
+  CHECK(!loops[1].Closed && loops[1].Nodes == std::vector<int>({ 13, 14, 15 }));
+}
+
 void TestTipEstimate()
 {
   const mitraltest::AnalyticValve valve;
@@ -246,6 +335,7 @@ int main()
   TestThesisCounts();
   TestResectedPieces();
   TestOrdering();
+  TestBranchingFreeEdge();
   TestTipEstimate();
   TestValidation();
   return mitraltest::Finish("TestChordaeTopology");
