@@ -40,14 +40,17 @@ std::vector<NamedFlags> CopySets(vtkDataSetAttributes* attributes, const std::st
 }
 
 /// The three-component array @p name of @p attributes appended to @p arrays, when there is one.
-void CopyVectors(vtkDataSetAttributes* attributes, const char* name, std::vector<NamedVectors>& arrays)
+void CopyVectors(vtkDataSetAttributes* attributes,
+                 const char* name,
+                 std::vector<NamedVectors>& arrays)
 {
   vtkDataArray* array = attributes->GetArray(name);
   if (!array || array->GetNumberOfComponents() != 3)
   {
     return;
   }
-  NamedVectors vectors{ name, std::vector<Point3>(static_cast<std::size_t>(array->GetNumberOfTuples())) };
+  NamedVectors vectors{ name,
+                        std::vector<Point3>(static_cast<std::size_t>(array->GetNumberOfTuples())) };
   for (vtkIdType k = 0; k < array->GetNumberOfTuples(); ++k)
   {
     array->GetTuple(k, vectors.Values[static_cast<std::size_t>(k)].data());

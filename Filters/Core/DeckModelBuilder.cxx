@@ -10,13 +10,13 @@ namespace
 /// VTK's class name of the linear cells of @p type (vtkCellType.h), for messages.
 const char* CellTypeName(int type)
 {
-  static const char* const names[] = { "vtkEmptyCell",  "vtkVertex",   "vtkPolyVertex",
-                                       "vtkLine",       "vtkPolyLine", "vtkTriangle",
-                                       "vtkTriangleStrip", "vtkPolygon", "vtkPixel",
-                                       "vtkQuad",       "vtkTetra",    "vtkVoxel",
-                                       "vtkHexahedron", "vtkWedge",    "vtkPyramid" };
+  static const char* const names[] = { "vtkEmptyCell",     "vtkVertex",   "vtkPolyVertex",
+                                       "vtkLine",          "vtkPolyLine", "vtkTriangle",
+                                       "vtkTriangleStrip", "vtkPolygon",  "vtkPixel",
+                                       "vtkQuad",          "vtkTetra",    "vtkVoxel",
+                                       "vtkHexahedron",    "vtkWedge",    "vtkPyramid" };
   return type >= 0 && type < static_cast<int>(sizeof(names) / sizeof(names[0])) ? names[type]
-                                                                                 : "cell";
+                                                                                : "cell";
 }
 
 bool Fail(std::string* error, FEModel& model, const std::string& message)
@@ -59,7 +59,8 @@ bool BuildDeckModel(const DeckModelInput& input, FEModel& model, std::string* er
   model = FEModel();
   const std::size_t points = input.Points.size();
   const std::size_t cells = input.CellTypes.size();
-  bool offsetsValid = input.CellOffsets.empty() ? cells == 0 : input.CellOffsets.size() == cells + 1;
+  bool offsetsValid =
+    input.CellOffsets.empty() ? cells == 0 : input.CellOffsets.size() == cells + 1;
   for (std::size_t k = 0; offsetsValid && k < input.CellOffsets.size(); ++k)
   {
     const long long at = input.CellOffsets[k];

@@ -257,7 +257,7 @@ void TestBranchingFreeEdge()
 
   // Two closed loops sharing node 0 (a figure of eight): the first loop stays closed, the
   // second becomes one open piece without the shared node.
-  std::vector<std::pair<int, int>> eight = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 },
+  std::vector<std::pair<int, int>> eight = { { 0, 1 },  { 1, 2 },   { 2, 3 },   { 3, 0 },
                                              { 0, 13 }, { 13, 14 }, { 14, 15 }, { 15, 0 } };
   const std::vector<int> eightNodes = { 0, 1, 2, 3, 13, 14, 15 };
   const std::vector<FreeEdgePiece> loops =

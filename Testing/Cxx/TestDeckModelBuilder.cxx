@@ -38,12 +38,12 @@ mitral::DeckModelInput SmallValve()
   input.ElementSets.push_back({ "POSTERIOR", { 0, 1, 1, 0, 0 } });
   input.ElementSets.push_back({ "ANTERIOR", { 1, 0, 0, 0, 0 } });
   input.ElementSets.push_back({ "CHORDAE_MAIN", { 0, 0, 0, 1, 1 } });
-  input.CellVectors.push_back({ mitral::FiberDirectionArray,
-                                { Point3::UnitX(), Point3::UnitX(), Point3::UnitX(),
-                                  Point3::Zero(), Point3::Zero() } });
-  input.CellVectors.push_back({ mitral::CrossFiberDirectionArray,
-                                { -Point3::UnitZ(), -Point3::UnitZ(), -Point3::UnitZ(),
-                                  Point3::Zero(), Point3::Zero() } });
+  input.CellVectors.push_back(
+    { mitral::FiberDirectionArray,
+      { Point3::UnitX(), Point3::UnitX(), Point3::UnitX(), Point3::Zero(), Point3::Zero() } });
+  input.CellVectors.push_back(
+    { mitral::CrossFiberDirectionArray,
+      { -Point3::UnitZ(), -Point3::UnitZ(), -Point3::UnitZ(), Point3::Zero(), Point3::Zero() } });
   input.CellVectors.push_back({ "Normals", std::vector<Point3>(5, Point3::UnitY()) });
   return input;
 }
@@ -71,8 +71,7 @@ void TestSmallValve()
                                                           mitral::ElementKind::Truss,
                                                           mitral::ElementKind::Truss }));
   CHECK(model.Offsets == std::vector<int>({ 0, 4, 7, 10, 12, 14 }));
-  CHECK(model.Connectivity ==
-        std::vector<int>({ 0, 3, 4, 1, 1, 4, 5, 1, 5, 2, 3, 6, 5, 6 }));
+  CHECK(model.Connectivity == std::vector<int>({ 0, 3, 4, 1, 1, 4, 5, 1, 5, 2, 3, 6, 5, 6 }));
   // Sets: members in id order, in the arrays' order.
   CHECK(model.NodeSets.size() == 3 && model.NodeSets[0].first == "ANNULUS" &&
         model.NodeSets[1].first == "FREE_EDGE" && model.NodeSets[2].first == "PAPILLARY_1");
@@ -149,8 +148,9 @@ void TestBadInput()
 {
   mitral::DeckModelInput polygon = SmallValve();
   polygon.CellTypes[2] = 7;
-  CheckRefused(polygon, "cell 2 is a vtkPolygon (VTK type 7); a deck holds triangles (S3R), "
-                        "quads (S4R) and lines (T3D2) only");
+  CheckRefused(polygon,
+               "cell 2 is a vtkPolygon (VTK type 7); a deck holds triangles (S3R), "
+               "quads (S4R) and lines (T3D2) only");
   mitral::DeckModelInput unknown = SmallValve();
   unknown.CellTypes[0] = 1000;
   CheckRefused(unknown, "cell 0 is a cell (VTK type 1000)");
@@ -176,7 +176,8 @@ void TestBadInput()
   shortFibre.CellVectors[0].Values.pop_back();
   CheckRefused(shortFibre, "the array FiberDirection has 4 vectors for 5 cells");
   mitral::DeckModelInput shortMotion = SmallValve();
-  shortMotion.PointVectors.push_back({ "AnnulusDisplacement", std::vector<Point3>(6, Point3::UnitX()) });
+  shortMotion.PointVectors.push_back(
+    { "AnnulusDisplacement", std::vector<Point3>(6, Point3::UnitX()) });
   CheckRefused(shortMotion, "the array AnnulusDisplacement has 6 vectors for 7 points");
   mitral::DeckModelInput ghosts = SmallValve();
   ghosts.DuplicateCells = { 0, 0 };

@@ -786,7 +786,8 @@ void MutateAndWriteDecks(ByteReader& in,
     const int low = in.U8();
     const int at = (low | in.U8() << 8) % static_cast<int>(model.Connectivity.size());
     model.Connectivity[static_cast<std::size_t>(at)] = in.S16();
-    CheckCorruptInput(input, static_cast<std::size_t>(at), model.Connectivity[static_cast<std::size_t>(at)]);
+    CheckCorruptInput(
+      input, static_cast<std::size_t>(at), model.Connectivity[static_cast<std::size_t>(at)]);
     std::string name;
     for (int k = in.U8() % 6; k > 0; --k)
     {
