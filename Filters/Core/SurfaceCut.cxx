@@ -14,6 +14,8 @@ namespace mitral
 namespace
 {
 constexpr double DegreesToRadians = Pi / 180.0;
+/// A node within this fraction of the surface's longest edge from a plane lies on it.
+constexpr double OnPlaneFraction = 1e-9;
 
 using Edge = ShellTopology::Edge;
 Edge Key(int a, int b)
@@ -27,9 +29,11 @@ class Cutter
 public:
   Cutter(const std::vector<Point3>& nodes,
          const std::vector<HalfSpace>& region,
-         double snapFraction)
+         double snapFraction,
+         double onPlaneTolerance)
     : Region(region)
     , SnapFraction(snapFraction)
+    , OnPlaneTolerance(onPlaneTolerance)
   {
     this->Result.Nodes = nodes;
     this->Result.InputNodeCount = static_cast<int>(nodes.size());
@@ -54,6 +58,36 @@ public:
       this->BoundaryEdges.insert(edge);
       this->BoundaryNode[static_cast<std::size_t>(edge.first)] = 1;
       this->BoundaryNode[static_cast<std::size_t>(edge.second)] = 1;
+    }
+  }
+
+  /// Marks the input nodes of @p polygons that lie on plane @p plane, within the tolerance, and
+  /// not outside any other plane of the region (on the region's face of that plane) as on it:
+  /// no edge is split at them, they stay with the kept side and bound its cut edge. They are
+  /// not moved. Later planes treat them as they treat snapped nodes.
+  void MarkNodesOnPlane(const std::vector<std::vector<int>>& polygons, std::size_t plane)
+  {
+    const unsigned bit = 1u << plane;
+    for (const auto& polygon : polygons)
+    {
+      for (int id : polygon)
+      {
+        const auto p = static_cast<std::size_t>(id);
+        if (id >= this->Result.InputNodeCount || (this->Result.OnPlane[p] & bit))
+        {
+          continue;
+        }
+        const Point3& x = this->Result.Nodes[p];
+        bool onFace = std::fabs(this->Region[plane].Value(x)) <= this->OnPlaneTolerance;
+        for (std::size_t other = 0; onFace && other < this->Region.size(); ++other)
+        {
+          onFace = other == plane || this->Region[other].Value(x) >= -this->OnPlaneTolerance;
+        }
+        if (onFace)
+        {
+          this->Result.OnPlane[p] |= bit;
+        }
+      }
     }
   }
 
@@ -168,6 +202,7 @@ private:
 
   const std::vector<HalfSpace>& Region;
   double SnapFraction;
+  double OnPlaneTolerance;
   std::set<Edge> BoundaryEdges;
   std::vector<char> BoundaryNode;
 };
@@ -400,7 +435,6 @@ SurfaceCut CutSurface(const std::vector<Point3>& nodes,
                       const std::vector<HalfSpace>& region,
                       double snapFraction)
 {
-  Cutter cutter(nodes, region, snapFraction);
   struct Piece
   {
     int Parent;
@@ -415,6 +449,18 @@ SurfaceCut CutSurface(const std::vector<Point3>& nodes,
                              connectivity.begin() + offsets[e + 1]);
     input.push_back(polygon);
   }
+  double longestEdge = 0.0;
+  for (const std::vector<int>& polygon : input)
+  {
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+    {
+      const Point3& a = nodes[static_cast<std::size_t>(polygon[k])];
+      const Point3& b = nodes[static_cast<std::size_t>(polygon[(k + 1) % polygon.size()])];
+      const double length = (b - a).norm();
+      longestEdge = std::isfinite(length) ? std::max(longestEdge, length) : longestEdge;
+    }
+  }
+  Cutter cutter(nodes, region, snapFraction, OnPlaneFraction * longestEdge);
   cutter.MarkBoundary(input);
   // Only elements that overlap the region are cut; the planes' lines elsewhere leave no trace.
   std::vector<Piece> kept;
@@ -433,6 +479,7 @@ SurfaceCut CutSurface(const std::vector<Point3>& nodes,
     {
       polygons.push_back(piece.Nodes);
     }
+    cutter.MarkNodesOnPlane(polygons, plane);
     cutter.Snap(polygons, plane);
     std::vector<Piece> next;
     for (Piece& piece : candidates)

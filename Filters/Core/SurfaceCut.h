@@ -10,6 +10,9 @@
  * split after its neighbour was already kept is split there too, so the result is conforming.
  * A cut passing within `snapFraction` of an edge's length from a node moves that node onto the
  * plane along the edge (along a boundary edge for boundary nodes) instead of creating a sliver.
+ * A node that already lies on a plane (within 1e-9 of the surface's longest edge) and on the
+ * region's face of it stays where it is and is marked as on that plane: it is kept, bounds the
+ * cut edge, and no edge is split at it.
  */
 #ifndef MitralKit_SurfaceCut_h
 #define MitralKit_SurfaceCut_h

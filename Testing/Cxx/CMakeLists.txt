@@ -19,7 +19,8 @@ set(core_tests
   TestSystolicChordLength
   TestAnnuloplastyRing
   TestShellTopology
-  TestDeckModelBuilder)
+  TestDeckModelBuilder
+  TestSurfaceCut)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)
