@@ -20,7 +20,9 @@ set(core_tests
   TestAnnuloplastyRing
   TestSlicerMarkups
   TestShellTopology
-  TestBoxGrid)
+  TestBoxGrid
+  TestDeckModelBuilder
+  TestSurfaceCut)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)
