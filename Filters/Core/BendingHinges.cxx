@@ -7,30 +7,6 @@
 
 namespace mitral::closure
 {
-double FastAtan2(double y, double x)
-{
-  const double ax = std::fabs(x), ay = std::fabs(y);
-  const double big = std::max(ax, ay), small = std::min(ax, ay);
-  if (!(big > 0.0))
-  {
-    return 0.0;
-  }
-  const double t = small / big, t2 = t * t;
-  double r =
-    t * (0.99997726 +
-         t2 * (-0.33262347 +
-               t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 + t2 * -0.01172120)))));
-  if (ay > ax)
-  {
-    r = 0.5 * Pi - r;
-  }
-  if (x < 0.0)
-  {
-    r = Pi - r;
-  }
-  return y < 0.0 ? -r : r;
-}
-
 double DihedralAngle(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
 {
   const Point3 e = b - a;
@@ -97,60 +73,107 @@ std::vector<Hinge> BuildHinges(const std::vector<Membrane>& membranes,
   return hinges;
 }
 
+namespace
+{
+/// One hinge's forces on A, B, C, D at @p x and, when @p bounds, their
+/// isotropic stiffness bounds; false for a degenerate triangle (no force).
+inline bool HingeForce(const Hinge& hinge,
+                       const std::vector<Point3>& x,
+                       bool bounds,
+                       Point3 force[4],
+                       double isotropic[4])
+{
+  const Point3& a = x[hinge.A];
+  const Point3& b = x[hinge.B];
+  const Point3& c = x[hinge.C];
+  const Point3& d = x[hinge.D];
+  const Point3 e = b - a;
+  const Point3 na = e.cross(c - a);
+  const Point3 nb = (a - b).cross(d - b);
+  const double la2 = na.squaredNorm(), lb2 = nb.squaredNorm(), l2 = e.squaredNorm();
+  if (la2 <= 1e-14 * l2 * l2 || lb2 <= 1e-14 * l2 * l2)
+  {
+    return false; // a degenerate triangle has no normal
+  }
+  const double l = std::sqrt(l2), inverse = 1.0 / l;
+  // atan2(y / l, x) as atan2(y, x l): one division fewer on the hinge's
+  // critical path.
+  double delta = FastAtan2(na.cross(nb).dot(e), na.dot(nb) * l) - hinge.Rest;
+  if (delta > Pi)
+  {
+    delta -= 2.0 * Pi;
+  }
+  else if (delta < -Pi)
+  {
+    delta += 2.0 * Pi;
+  }
+  const Point3 qa = na * (1.0 / la2), qb = nb * (1.0 / lb2);
+  // θ's gradient is −u (u_c = l qa, u_d = l qb, and the edge ends' shares); f
+  // = k δθ u.
+  const Point3 uc = qa * l;
+  const Point3 ud = qb * l;
+  const Point3 ua = qa * ((c - b).dot(e) * inverse) + qb * ((d - b).dot(e) * inverse);
+  const Point3 ub = -(qa * ((c - a).dot(e) * inverse) + qb * ((d - a).dot(e) * inverse));
+  const double k = hinge.Stiffness * delta;
+  force[0] = k * ua;
+  force[1] = k * ub;
+  force[2] = k * uc;
+  force[3] = k * ud;
+  if (bounds)
+  {
+    // Row sums k |u_j| Σ |u_l| ≤ k (2 |u_j|² + Σ |u_l|² / 2), and the
+    // curvature of θ.
+    const double ka = ua.squaredNorm(), kb = ub.squaredNorm(), kc = uc.squaredNorm(),
+                 kd = ud.squaredNorm();
+    const double scale = hinge.Stiffness * (1.0 + std::fabs(delta));
+    const double half = 0.5 * (ka + kb + kc + kd);
+    isotropic[0] = scale * (2.0 * ka + half);
+    isotropic[1] = scale * (2.0 * kb + half);
+    isotropic[2] = scale * (2.0 * kc + half);
+    isotropic[3] = scale * (2.0 * kd + half);
+  }
+  return true;
+}
+} // namespace
+
 void AddHingeForces(const std::vector<Hinge>& hinges,
                     const std::vector<Point3>& x,
                     NodalForces& forces)
 {
   const bool bounds = forces.Bounds;
+  Point3 force[4];
+  double isotropic[4];
   for (const Hinge& hinge : hinges)
   {
-    const Point3& a = x[hinge.A];
-    const Point3& b = x[hinge.B];
-    const Point3& c = x[hinge.C];
-    const Point3& d = x[hinge.D];
-    const Point3 e = b - a;
-    const Point3 na = e.cross(c - a);
-    const Point3 nb = (a - b).cross(d - b);
-    const double la2 = na.squaredNorm(), lb2 = nb.squaredNorm(), l2 = e.squaredNorm();
-    if (la2 <= 1e-14 * l2 * l2 || lb2 <= 1e-14 * l2 * l2)
+    if (!HingeForce(hinge, x, bounds, force, isotropic))
     {
-      continue; // a degenerate triangle has no normal
+      continue;
     }
-    const double l = std::sqrt(l2);
-    double delta = FastAtan2(na.cross(nb).dot(e) / l, na.dot(nb)) - hinge.Rest;
-    if (delta > Pi)
+    const int nodes[4] = { hinge.A, hinge.B, hinge.C, hinge.D };
+    for (int j = 0; j < 4; ++j)
     {
-      delta -= 2.0 * Pi;
+      forces.R[nodes[j]] += force[j];
     }
-    else if (delta < -Pi)
-    {
-      delta += 2.0 * Pi;
-    }
-    const Point3 qa = na / la2, qb = nb / lb2;
-    // θ's gradient is −u (u_c = l qa, u_d = l qb, and the edge ends' shares); f
-    // = k δθ u.
-    const Point3 uc = qa * l;
-    const Point3 ud = qb * l;
-    const Point3 ua = qa * ((c - b).dot(e) / l) + qb * ((d - b).dot(e) / l);
-    const Point3 ub = -(qa * ((c - a).dot(e) / l) + qb * ((d - a).dot(e) / l));
-    const double k = hinge.Stiffness * delta;
-    forces.R[hinge.A] += k * ua;
-    forces.R[hinge.B] += k * ub;
-    forces.R[hinge.C] += k * uc;
-    forces.R[hinge.D] += k * ud;
     if (bounds)
     {
-      // Row sums k |u_j| Σ |u_l| ≤ k (2 |u_j|² + Σ |u_l|² / 2), and the
-      // curvature of θ.
-      const double ka = ua.squaredNorm(), kb = ub.squaredNorm(), kc = uc.squaredNorm(),
-                   kd = ud.squaredNorm();
-      const double scale = hinge.Stiffness * (1.0 + std::fabs(delta));
-      const double half = 0.5 * (ka + kb + kc + kd);
-      forces.Bound[hinge.A].AddIsotropic(scale * (2.0 * ka + half));
-      forces.Bound[hinge.B].AddIsotropic(scale * (2.0 * kb + half));
-      forces.Bound[hinge.C].AddIsotropic(scale * (2.0 * kc + half));
-      forces.Bound[hinge.D].AddIsotropic(scale * (2.0 * kd + half));
+      for (int j = 0; j < 4; ++j)
+      {
+        forces.Bound[nodes[j]].AddIsotropic(isotropic[j]);
+      }
     }
+  }
+}
+
+void HingeSlots(const std::vector<Hinge>& hinges,
+                const std::vector<Point3>& x,
+                int begin,
+                int end,
+                HingeSlotForces& slots)
+{
+  for (int h = begin; h < end; ++h)
+  {
+    slots.Active[h] =
+      HingeForce(hinges[h], x, true, &slots.Force[4 * h], &slots.Isotropic[4 * h]) ? 1 : 0;
   }
 }
 } // namespace mitral::closure

@@ -11,6 +11,8 @@
 
 #include "MembraneElements.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace mitral::closure
@@ -23,8 +25,30 @@ struct Hinge
   double Stiffness; ///< k_e
 };
 
-/// atan2 to about 1e-5 rad (a minimax polynomial of atan on [0, 1]).
-double FastAtan2(double y, double x);
+/// atan2 to about 1e-5 rad (a minimax polynomial of atan on [0, 1]). Inline: every hinge
+/// calls it in every iteration.
+inline double FastAtan2(double y, double x)
+{
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const double big = std::max(ax, ay), small = std::min(ax, ay);
+  if (!(big > 0.0))
+  {
+    return 0.0;
+  }
+  const double t = small / big, t2 = t * t, t4 = t2 * t2;
+  // Estrin's scheme: three independent pairs, then two products (a shorter
+  // chain of dependent operations than Horner's).
+  double r = t * ((0.99997726 - 0.33262347 * t2) + t4 * (0.19354346 - 0.11643287 * t2) +
+                  t4 * t4 * (0.05265332 - 0.01172120 * t2));
+  // The octant and the sign without branches (a dihedral angle's sign is as
+  // likely one way as the other, and a mispredicted branch costs more than the
+  // polynomial): r → π/2 − r when |y| > |x|, r → π − r when x < 0, then y's sign.
+  const double steep = ay > ax ? 1.0 : 0.0;
+  r += steep * (0.5 * Pi - 2.0 * r);
+  const double behind = x < 0.0 ? 1.0 : 0.0;
+  r += behind * (Pi - 2.0 * r);
+  return std::copysign(r, y);
+}
 
 /// Signed dihedral angle at the edge a→b between the triangles (a, b, c) and
 /// (b, a, d): 0 when flat, positive when the second folds toward the first's
@@ -45,6 +69,31 @@ std::vector<Hinge> BuildHinges(const std::vector<Membrane>& membranes,
 void AddHingeForces(const std::vector<Hinge>& hinges,
                     const std::vector<Point3>& x,
                     NodalForces& forces);
+/// Per hinge corner (slot 4 h + j, j over A, B, C, D): its force and isotropic
+/// stiffness bound; Active is 0 for a hinge with a degenerate triangle (its
+/// slots add nothing).
+struct HingeSlotForces
+{
+  std::vector<Point3> Force;
+  std::vector<double> Isotropic;
+  std::vector<char> Active;
+
+  void Resize(std::size_t hinges)
+  {
+    this->Force.assign(4 * hinges, Point3::Zero());
+    this->Isotropic.assign(4 * hinges, 0.0);
+    this->Active.assign(hinges, 0);
+  }
+};
+
+/// AddHingeForces (with bounds) for hinges [@p begin, @p end), each into its
+/// own slots: the nodes' sums in hinge order are AddHingeForces' to the last
+/// bit.
+void HingeSlots(const std::vector<Hinge>& hinges,
+                const std::vector<Point3>& x,
+                int begin,
+                int end,
+                HingeSlotForces& slots);
 } // namespace mitral::closure
 
 #endif

@@ -27,10 +27,13 @@ add_library(MitralKitCore STATIC
   ClosureSolver.cxx
   MembraneMaterial.cxx MembraneElements.cxx BendingHinges.cxx ChordaeCables.cxx LeafletContact.cxx
   ClosureValidation.cxx
+  ClosureThreads.cxx
   SystolicChordLength.cxx
   FrdResults.cxx)
 add_library(MitralKit::Core ALIAS MitralKitCore)
 target_include_directories(MitralKitCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MitralKitCore PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(MitralKitCore PUBLIC Threads::Threads)
 target_compile_options(MitralKitCore PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>)

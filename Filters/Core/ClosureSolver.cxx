@@ -7,6 +7,7 @@
 
 #include "BendingHinges.h"
 #include "ChordaeCables.h"
+#include "ClosureThreads.h"
 #include "ClosureValidation.h"
 #include "LeafletContact.h"
 #include "MembraneElements.h"
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <utility>
 
 namespace mitral
@@ -52,6 +54,13 @@ constexpr int PredictorStart = 3;
 constexpr double PredictorLimit = 30.0;
 /// Progress is reported every this many iterations.
 constexpr int ProgressInterval = 64;
+/// With threads, every ProbeInterval iterations the element loops run
+/// ProbeLength iterations serially and ProbeLength on the threads, and the
+/// faster way is kept until the next probe (on a machine whose cores are busy
+/// with other work, handing each iteration to threads that wait for a core
+/// costs more than it saves). Both ways give the same numbers to the last bit.
+constexpr long ProbeInterval = 1024;
+constexpr long ProbeLength = 16;
 
 class Solver
 {
@@ -74,6 +83,12 @@ private:
   /// Residual forces at X (free and held nodes alike), and the stiffness bounds
   /// when asked.
   void Forces(double pressure, bool contact, bool bounds, std::vector<Point3>* contactForce);
+  /// The membranes' and hinges' forces and bounds on the pool's threads: each
+  /// element into its slots, then each node the sum of its slots in element
+  /// order (the serial loops' order, so the same numbers).
+  void ThreadedElementForces(double pressure);
+  /// The same, by the serial loops (with the bounds when @p bounds).
+  void SerialElementForces(double pressure, bool bounds);
   /// Dynamic relaxation of one step to equilibrium at @p pressure (MPa); @p
   /// reference is the norm the residual is measured against; @p ramp: step 0,
   /// the prescribed motions ramped in.
@@ -113,6 +128,15 @@ private:
   NodalForces Nodal;            ///< residual forces and stiffness bounds
   std::vector<Point3> Previous; ///< residual forces of the last iteration
   std::vector<Point3> Normals;  ///< per membrane, current unit normal
+
+  std::unique_ptr<WorkerPool> Pool; ///< null: the serial loops
+  MembraneSlotForces MembraneSlot;
+  HingeSlotForces HingeSlot;
+  NodeSlots MembraneNodeSlots; ///< per node, its membrane corners' slots
+  NodeSlots HingeNodeSlots;    ///< per node, its hinge corners' slots
+  long ElementCalls = 0;       ///< element loops with bounds so far (probe phase)
+  bool PreferThreads = true;   ///< the last probe's choice
+  double ProbeSeconds[2] = { 0.0, 0.0 }; ///< serial, threaded
 
   bool ContactModel = false;
   double ContactModulus = 0.0; ///< k_c (MPa / mm)
@@ -227,16 +251,96 @@ void Solver::Setup(std::vector<std::string>& warnings)
   this->ContactModulus = this->Options.ContactStiffness * this->Options.PeakPressure *
                          MegapascalPerMmHg / this->Thickness;
   this->Contact.Setup(n, this->Membranes, this->Thickness, this->ContactModulus);
+
+  const int threads = this->Options.Threads > 0
+                        ? this->Options.Threads
+                        : ThreadsForModel(ClosureThreadCount(0),
+                                          static_cast<int>(this->Membranes.size()));
+  if (threads > 1)
+  {
+    this->Pool = std::make_unique<WorkerPool>(threads);
+    this->MembraneSlot.Resize(this->Membranes.size());
+    this->HingeSlot.Resize(this->Hinges.size());
+    this->MembraneNodeSlots.Build(n,
+                                  static_cast<int>(this->Membranes.size()),
+                                  3,
+                                  [&](int t, int k) { return this->Membranes[t].Node[k]; });
+    this->HingeNodeSlots.Build(n,
+                               static_cast<int>(this->Hinges.size()),
+                               4,
+                               [&](int h, int j)
+                               {
+                                 const Hinge& hinge = this->Hinges[h];
+                                 const int corners[4] = { hinge.A, hinge.B, hinge.C, hinge.D };
+                                 return corners[j];
+                               });
+  }
 }
 
-void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Point3>* contactForce)
+void Solver::ThreadedElementForces(double pressure)
+{
+  const bool fung = this->Options.Law == ClosureLaw::Fung;
+  const int workers = this->Pool->Size();
+  const int membranes = static_cast<int>(this->Membranes.size());
+  const int hinges = static_cast<int>(this->Hinges.size());
+  this->Pool->Run(
+    [&](int worker)
+    {
+      int begin = 0, end = 0;
+      ShareOf(membranes, worker, workers, begin, end);
+      MembraneSlots(this->Membranes,
+                    this->Laws,
+                    fung,
+                    this->Wrinkle,
+                    pressure,
+                    this->X,
+                    begin,
+                    end,
+                    this->MembraneSlot,
+                    this->Normals);
+      ShareOf(hinges, worker, workers, begin, end);
+      HingeSlots(this->Hinges, this->X, begin, end, this->HingeSlot);
+    });
+  this->Pool->Run(
+    [&](int worker)
+    {
+      int begin = 0, end = 0;
+      ShareOf(this->NodeCount, worker, workers, begin, end);
+      const NodeSlots& ms = this->MembraneNodeSlots;
+      const NodeSlots& hs = this->HingeNodeSlots;
+      for (int i = begin; i < end; ++i)
+      {
+        Point3 r = Point3::Zero();
+        Sym3 bound;
+        for (int k = ms.Start[i]; k < ms.Start[i + 1]; ++k)
+        {
+          const int slot = ms.Slot[k];
+          r += this->MembraneSlot.Force[slot];
+          bound.AddProjected(this->MembraneSlot.InPlane[slot], this->Normals[slot / 3], true);
+          bound.AddIsotropic(this->MembraneSlot.Isotropic[slot]);
+        }
+        for (int k = hs.Start[i]; k < hs.Start[i + 1]; ++k)
+        {
+          const int slot = hs.Slot[k];
+          if (this->HingeSlot.Active[slot / 4])
+          {
+            r += this->HingeSlot.Force[slot];
+            bound.AddIsotropic(this->HingeSlot.Isotropic[slot]);
+          }
+        }
+        this->Nodal.R[i] = r;
+        this->Nodal.Bound[i] = bound;
+      }
+    });
+}
+
+void Solver::SerialElementForces(double pressure, bool bounds)
 {
   std::fill(this->Nodal.R.begin(), this->Nodal.R.end(), Point3::Zero());
   if (bounds)
   {
     std::fill(this->Nodal.Bound.begin(), this->Nodal.Bound.end(), Sym3());
   }
-  this->Nodal.Bounds = bounds;
   AddMembraneForces(this->Membranes,
                     this->Laws,
                     this->Options.Law == ClosureLaw::Fung,
@@ -246,6 +350,40 @@ void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Poin
                     this->Nodal,
                     this->Normals);
   AddHingeForces(this->Hinges, this->X, this->Nodal);
+}
+
+void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Point3>* contactForce)
+{
+  this->Nodal.Bounds = bounds;
+  if (bounds && this->Pool)
+  {
+    const long phase = this->ElementCalls++ % ProbeInterval;
+    const bool probing = phase < 2 * ProbeLength;
+    const bool threaded = probing ? phase >= ProbeLength : this->PreferThreads;
+    const auto start = std::chrono::steady_clock::now();
+    if (threaded)
+    {
+      this->ThreadedElementForces(pressure);
+    }
+    else
+    {
+      this->SerialElementForces(pressure, true);
+    }
+    if (probing)
+    {
+      this->ProbeSeconds[threaded ? 1 : 0] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (phase == 2 * ProbeLength - 1)
+      {
+        this->PreferThreads = this->ProbeSeconds[1] < this->ProbeSeconds[0];
+        this->ProbeSeconds[0] = this->ProbeSeconds[1] = 0.0;
+      }
+    }
+  }
+  else
+  {
+    this->SerialElementForces(pressure, bounds);
+  }
   AddCableForces(this->Chordae.Cables, this->X, this->Nodal);
   if (contact)
   {

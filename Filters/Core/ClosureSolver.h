@@ -91,12 +91,16 @@
  * does not converge in MaximumIterations stops the solve: the last converged state is kept,
  * Converged is false and a warning names the pressure reached. Non-finite numbers stop it the
  * same way, so no state holds NaN. Cost: O(nodes + elements + contact pairs) per iteration.
+ * The membrane and hinge loops run on ClosureOptions::Threads threads: each element writes its
+ * corners' contributions into its own slots and each node then sums its slots in element order,
+ * the order of the serial loop, so the numbers do not depend on the thread count.
  *
  * **Units** (namespace mitral::closure, each VTK-free): MembraneMaterial (the laws, tension
  * field and wrinkle penalty at one element), MembraneElements (the constant-strain triangles:
  * fibre frames, forces, follower pressure, results), BendingHinges, ChordaeCables (the cables
  * and their systolic lengthening), LeafletContact (closest point, exclusion, Verlet pairs,
- * penalty), NodalAssembly (the residual and stiffness bounds they add to), ClosureValidation
+ * penalty), NodalAssembly (the residual and stiffness bounds they add to), ClosureThreads
+ * (the thread count, the worker pool and the per-node slot lists), ClosureValidation
  * (mitral::ValidateClosureModel); ClosureSolver.cxx holds the supports, the prescribed motions
  * and the dynamic relaxation that drives them.
  */
@@ -163,6 +167,13 @@ struct ClosureOptions
   /// equal to PeakPressure costs a penetration of at most 2 % of h (each surface pushes on the
   /// other, so about half that). 0 switches contact off.
   double ContactStiffness = 50.0;
+  /// Threads of the membrane and hinge loops. 0 (the default): the environment variable
+  /// MITRALKIT_THREADS when it is a positive integer, else every core, at most one per 1000
+  /// membrane triangles; a positive value is taken as it is. The result is the same to the last
+  /// bit whatever the count (each node sums its elements' contributions in one fixed order), and
+  /// the solver measures now and then whether the threads are faster than one (they are not on
+  /// cores busy with other work) and keeps the faster.
+  int Threads = 0;
   /// Further prescribed motions, each one displacement per node (mm) or empty, summed with the
   /// model's SutureDisplacement (e.g. an annuloplasty ring's AnnulusDisplacement, an
   /// edge-to-edge StitchDisplacement). A node whose total is not zero is driven to it at zero

@@ -124,6 +124,60 @@ std::vector<Membrane> BuildMembranes(const FEModel& m,
   return membranes;
 }
 
+namespace
+{
+/// One membrane's internal force and follower load on its corners at @p x, its
+/// current unit normal, and, when @p bounds, the factors of its corners'
+/// stiffness bounds: (I − n nᵀ) × inPlane[k] + I × isotropic[k].
+inline void MembraneForce(Membrane& mem,
+                          const Law& law,
+                          bool fung,
+                          double wrinkle,
+                          double pressure,
+                          const std::vector<Point3>& x,
+                          bool bounds,
+                          Point3 force[3],
+                          double inPlane[3],
+                          double isotropic[3],
+                          Point3& normal)
+{
+  MembraneResponse r;
+  const Point3& x0 = x[mem.Node[0]];
+  const Point3 d1 = x[mem.Node[1]] - x0;
+  const Point3 d2 = x[mem.Node[2]] - x0;
+  const Point3 f0 = d1 * mem.Inv[0] + d2 * mem.Inv[2];
+  const Point3 f1 = d1 * mem.Inv[1] + d2 * mem.Inv[3];
+  Respond(law, fung, wrinkle, f0.squaredNorm(), f1.squaredNorm(), f0.dot(f1), mem.Wrinkle, r);
+  const Point3 p0 = f0 * r.S11 + f1 * r.S12;
+  const Point3 p1 = f0 * r.S12 + f1 * r.S22;
+  const Point3 area2 = d1.cross(d2); // twice the area vector, ventricular normal
+  const Point3 load = area2 * (-pressure / 6.0);
+  const Point3 g1 = (p0 * mem.Inv[0] + p1 * mem.Inv[1]) * mem.Volume;
+  const Point3 g2 = (p0 * mem.Inv[2] + p1 * mem.Inv[3]) * mem.Volume;
+  force[0] = g1 + g2 + load;
+  force[1] = load - g1;
+  force[2] = load - g2;
+  const double twiceArea = area2.norm();
+  normal = twiceArea > 0.0 ? Point3(area2 / twiceArea) : Point3::UnitZ();
+  if (bounds)
+  {
+    const double material = r.TangentNorm * (r.C11 + r.C22);
+    // ‖S‖ (bounded by its absolute entries), and the follower load's p ×
+    // perimeter / 6 (about 0.6 p √(2 A) for a fair triangle).
+    const double geometric = std::fabs(r.S11) + std::fabs(r.S22) + 2.0 * std::fabs(r.S12);
+    const double follower = 0.6 * pressure * std::sqrt(twiceArea);
+    // Wrinkled or slack: the law's tangent at the relaxed strain plus the
+    // wrinkles' own.
+    const double plane = material + r.CompressionNorm * (r.C11 + r.C22);
+    for (int k = 0; k < 3; ++k)
+    {
+      inPlane[k] = mem.Weight[k] * plane;
+      isotropic[k] = mem.Weight[k] * geometric + follower;
+    }
+  }
+}
+} // namespace
+
 void AddMembraneForces(std::vector<Membrane>& membranes,
                        const std::vector<Law>& laws,
                        bool fung,
@@ -134,52 +188,63 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
                        std::vector<Point3>& normals)
 {
   const bool bounds = forces.Bounds;
-  MembraneResponse r;
+  Point3 force[3];
+  double inPlane[3], isotropic[3];
   for (std::size_t t = 0; t < membranes.size(); ++t)
   {
     Membrane& mem = membranes[t];
-    const Point3& x0 = x[mem.Node[0]];
-    const Point3 d1 = x[mem.Node[1]] - x0;
-    const Point3 d2 = x[mem.Node[2]] - x0;
-    const Point3 f0 = d1 * mem.Inv[0] + d2 * mem.Inv[2];
-    const Point3 f1 = d1 * mem.Inv[1] + d2 * mem.Inv[3];
-    Respond(laws[mem.LawIndex],
-            fung,
-            wrinkle,
-            f0.squaredNorm(),
-            f1.squaredNorm(),
-            f0.dot(f1),
-            mem.Wrinkle,
-            r);
-    const Point3 p0 = f0 * r.S11 + f1 * r.S12;
-    const Point3 p1 = f0 * r.S12 + f1 * r.S22;
-    const Point3 area2 = d1.cross(d2); // twice the area vector, ventricular normal
-    const Point3 load = area2 * (-pressure / 6.0);
-    const Point3 g1 = (p0 * mem.Inv[0] + p1 * mem.Inv[1]) * mem.Volume;
-    const Point3 g2 = (p0 * mem.Inv[2] + p1 * mem.Inv[3]) * mem.Volume;
-    forces.R[mem.Node[0]] += g1 + g2 + load;
-    forces.R[mem.Node[1]] += load - g1;
-    forces.R[mem.Node[2]] += load - g2;
-    const double twiceArea = area2.norm();
-    const Point3 normal = twiceArea > 0.0 ? Point3(area2 / twiceArea) : Point3::UnitZ();
-    normals[t] = normal;
+    MembraneForce(mem,
+                  laws[mem.LawIndex],
+                  fung,
+                  wrinkle,
+                  pressure,
+                  x,
+                  bounds,
+                  force,
+                  inPlane,
+                  isotropic,
+                  normals[t]);
+    for (int k = 0; k < 3; ++k)
+    {
+      forces.R[mem.Node[k]] += force[k];
+    }
     if (bounds)
     {
-      const double material = r.TangentNorm * (r.C11 + r.C22);
-      // ‖S‖ (bounded by its absolute entries), and the follower load's p ×
-      // perimeter / 6 (about 0.6 p √(2 A) for a fair triangle).
-      const double geometric = std::fabs(r.S11) + std::fabs(r.S22) + 2.0 * std::fabs(r.S12);
-      const double follower = 0.6 * pressure * std::sqrt(twiceArea);
-      // Wrinkled or slack: the law's tangent at the relaxed strain plus the
-      // wrinkles' own.
-      const double inPlane = material + r.CompressionNorm * (r.C11 + r.C22);
       for (int k = 0; k < 3; ++k)
       {
         Sym3& b = forces.Bound[mem.Node[k]];
-        b.AddProjected(mem.Weight[k] * inPlane, normal, true);
-        b.AddIsotropic(mem.Weight[k] * geometric + follower);
+        b.AddProjected(inPlane[k], normals[t], true);
+        b.AddIsotropic(isotropic[k]);
       }
     }
+  }
+}
+
+void MembraneSlots(std::vector<Membrane>& membranes,
+                   const std::vector<Law>& laws,
+                   bool fung,
+                   double wrinkle,
+                   double pressure,
+                   const std::vector<Point3>& x,
+                   int begin,
+                   int end,
+                   MembraneSlotForces& slots,
+                   std::vector<Point3>& normals)
+{
+  for (int t = begin; t < end; ++t)
+  {
+    Membrane& mem = membranes[t];
+    MembraneForce(mem,
+                  laws[mem.LawIndex],
+                  fung,
+                  wrinkle,
+                  pressure,
+                  x,
+                  true,
+                  &slots.Force[3 * t],
+                  &slots.InPlane[3 * t],
+                  &slots.Isotropic[3 * t],
+                  normals[t]);
   }
 }
 

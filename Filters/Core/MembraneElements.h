@@ -60,6 +60,36 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
                        NodalForces& forces,
                        std::vector<Point3>& normals);
 
+/// Per membrane corner (slot 3 t + k of membrane t): its force and stiffness
+/// bound factors, (I − n nᵀ) × InPlane + I × Isotropic, n the membrane's normal.
+struct MembraneSlotForces
+{
+  std::vector<Point3> Force;
+  std::vector<double> InPlane;
+  std::vector<double> Isotropic;
+
+  void Resize(std::size_t membranes)
+  {
+    this->Force.assign(3 * membranes, Point3::Zero());
+    this->InPlane.assign(3 * membranes, 0.0);
+    this->Isotropic.assign(3 * membranes, 0.0);
+  }
+};
+
+/// AddMembraneForces (with bounds) for membranes [@p begin, @p end), each
+/// into its own slots instead of its nodes: the nodes' sums in membrane order
+/// are AddMembraneForces' to the last bit.
+void MembraneSlots(std::vector<Membrane>& membranes,
+                   const std::vector<Law>& laws,
+                   bool fung,
+                   double wrinkle,
+                   double pressure,
+                   const std::vector<Point3>& x,
+                   int begin,
+                   int end,
+                   MembraneSlotForces& slots,
+                   std::vector<Point3>& normals);
+
 /// Per model element (@p elements of them): the area-weighted mean over its
 /// membranes of the largest principal Cauchy stress and Green–Lagrange strain
 /// at @p x; 0 where no membrane.

@@ -54,7 +54,8 @@ inline void FungStress(const Law& law,
   g[2] = law.B * e12;
   const double raw =
     law.A1 * e11 * e11 + law.A2 * e22 * e22 + 2.0 * law.A3 * e11 * e22 + 2.0 * law.B * e12 * e12;
-  const double grow = std::exp(std::min(raw, MaximumExponent));
+  // e^0 = 1 exactly: a slack membrane (E = 0) needs no exponential.
+  const double grow = raw == 0.0 ? 1.0 : std::exp(std::min(raw, MaximumExponent));
   scale = law.C * grow * (1.0 + std::max(0.0, raw - MaximumExponent));
   const double gs = std::fabs(g[0]) + std::fabs(g[1]) + 2.0 * std::fabs(g[2]);
   tangent =
@@ -125,15 +126,24 @@ inline bool WrinkleDirection(const Law& law,
       step = h * a > 0.0 ? 0.3 : -0.3; // not a maximum: move uphill instead
     }
     step = std::max(-0.3, std::min(0.3, step));
-    const double n = 1.0 / std::sqrt(1.0 + step * step);
-    const double cn = (c - step * s) * n, sn = (s + step * c) * n;
+    // The rotation by atan(step) without its normalisation: w grows by
+    // √(1 + step²) a pass, and a² / b, the step and the signs tested are all
+    // invariant to the length of w (a ∝ |w|², b ∝ |w|⁴, h and h' ∝ |w|⁶), so w is
+    // normalised once, after the passes.
+    const double cn = c - step * s, sn = s + step * c;
     c = cn;
     s = sn;
-    if (std::fabs(step) < 1e-7)
+    // Newton converges quadratically: after a step below 1e-4 rad the direction
+    // is within about 1e-8 rad of the optimum (the stress within 1e-8 of its
+    // value there), and a further pass would only confirm it.
+    if (std::fabs(step) < 1e-4)
     {
       break;
     }
   }
+  const double length = 1.0 / std::sqrt(c * c + s * s);
+  c *= length;
+  s *= length;
   a = g0 * c * c + g1 * s * s + 2.0 * g2 * c * s;
   b = law.A1 * c * c * c * c + law.A2 * s * s * s * s + 2.0 * k * c * c * s * s;
   if (!(a < 0.0))
@@ -179,7 +189,8 @@ inline void AddWrinklePenalty(double stiffness,
     naturals[0] = 1.0;
     count = 2;
   }
-  double smallest = 1.0;
+  // The smallest l2 / λ*² and its logarithm (one log per direction).
+  double smallest = 1.0, logSmallest = 0.0;
   for (int k = 0; k < count; ++k)
   {
     const double* d = directions[k];
@@ -188,13 +199,19 @@ inline void AddWrinklePenalty(double stiffness,
     {
       continue;
     }
-    const double f = stiffness * 0.5 * std::log(l2 / naturals[k]) / l2;
+    const double ratio = l2 / naturals[k];
+    const double logRatio = std::log(ratio);
+    const double f = stiffness * 0.5 * logRatio / l2;
     r.S11 += f * d[0] * d[0];
     r.S22 += f * d[1] * d[1];
     r.S12 += f * d[0] * d[1];
-    smallest = std::min(smallest, l2 / naturals[k]);
+    if (ratio < smallest)
+    {
+      smallest = ratio;
+      logSmallest = logRatio;
+    }
   }
-  r.CompressionNorm = 2.0 * stiffness * (1.0 - 0.5 * std::log(smallest)) / (smallest * smallest);
+  r.CompressionNorm = 2.0 * stiffness * (1.0 - 0.5 * logSmallest) / (smallest * smallest);
 }
 } // namespace
 

@@ -15,6 +15,7 @@ set(core_tests
   TestClosureSolver
   TestMembraneMaterial
   TestClosureElements
+  TestClosureThreads
   TestEdgeToEdgeStitch
   TestSystolicChordLength
   TestAnnuloplastyRing
