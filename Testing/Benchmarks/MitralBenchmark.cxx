@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <functional>
@@ -146,6 +147,10 @@ int BenchmarkClosure(vtkPolyData* cloud, int maximumTriangles, int repeats)
   std::printf("| leaflet | triangles | nodes | mmHg | iterations | ValveClosure s | solve s | "
               "solve ms / node | solve us / node-iteration | CPU s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  // The closure measures of each mesh (the figures a faster solver must leave unchanged), as a
+  // second table after the first.
+  std::string measures = "\n| triangles | coaptation mm2 | orifice mm2 | P2 prolapse mm | highest "
+                         "prolapse mm | tenting mm3 | residual |\n|---|---|---|---|---|---|---|\n";
   for (const auto& size : sizes)
   {
     const int triangles = 2 * size[0] * (size[1] - 1);
@@ -190,7 +195,28 @@ int BenchmarkClosure(vtkPolyData* cloud, int maximumTriangles, int repeats)
                 1e6 * solve / (nodes * std::max(iterations, 1.0)),
                 cpu);
     std::fflush(stdout);
+    vtkDataObject* table = closure->GetOutputDataObject(1);
+    double highest = 0.0;
+    for (const char* segment : { "A1", "A2", "A3", "P1", "P2", "P3" })
+    {
+      highest = std::max(highest, TableValue(table, ("ProlapseHeight" + std::string(segment)).c_str()));
+    }
+    char row[256];
+    std::snprintf(row,
+                  sizeof row,
+                  "| %d | %.4f | %.4f | %.4f | %.4f | %.3f | %.5f |\n",
+                  triangles,
+                  TableValue(table, "CoaptationArea"),
+                  TableValue(table, "RegurgitantOrificeArea"),
+                  TableValue(table, "ProlapseHeightP2"),
+                  highest,
+                  TableValue(table, "TentingVolume"),
+                  TableValue(table, "ResidualNorm"));
+    measures += row;
   }
+  std::printf("%s", measures.c_str());
+  const char* threads = std::getenv("MITRALKIT_THREADS");
+  std::printf("\nMITRALKIT_THREADS=%s\n", threads ? threads : "(unset: every core)");
   return 0;
 }
 }
