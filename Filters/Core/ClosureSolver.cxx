@@ -54,13 +54,18 @@ constexpr int PredictorStart = 3;
 constexpr double PredictorLimit = 30.0;
 /// Progress is reported every this many iterations.
 constexpr int ProgressInterval = 64;
-/// With threads, every ProbeInterval iterations the element loops run
-/// ProbeLength iterations serially and ProbeLength on the threads, and the
-/// faster way is kept until the next probe (on a machine whose cores are busy
-/// with other work, handing each iteration to threads that wait for a core
-/// costs more than it saves). Both ways give the same numbers to the last bit.
-constexpr long ProbeInterval = 1024;
+/// With threads, the element loops now and then run ProbeLength iterations
+/// serially and ProbeLength on the threads, and the faster way is kept until
+/// the next probe (on a machine whose cores are busy with other work, handing
+/// each iteration to threads that wait for a core costs more than it saves).
+/// The threads, once faster, are checked again after ThreadedInterval
+/// iterations (a free core can be taken at any time); the serial loops after
+/// SerialInterval, doubled after every probe they win up to
+/// LongestSerialInterval. Both ways give the same numbers to the last bit.
 constexpr long ProbeLength = 16;
+constexpr long ThreadedInterval = 256;
+constexpr long SerialInterval = 1024;
+constexpr long LongestSerialInterval = 8192;
 
 class Solver
 {
@@ -134,7 +139,8 @@ private:
   HingeSlotForces HingeSlot;
   NodeSlots MembraneNodeSlots; ///< per node, its membrane corners' slots
   NodeSlots HingeNodeSlots;    ///< per node, its hinge corners' slots
-  long ElementCalls = 0;       ///< element loops with bounds so far (probe phase)
+  long ElementCalls = 0;       ///< element loops with bounds since the last probe began
+  long ProbeInterval = SerialInterval; ///< element loops from one probe to the next
   bool PreferThreads = true;   ///< the last probe's choice
   double ProbeSeconds[2] = { 0.0, 0.0 }; ///< serial, threaded
 
@@ -357,7 +363,11 @@ void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Poin
   this->Nodal.Bounds = bounds;
   if (bounds && this->Pool)
   {
-    const long phase = this->ElementCalls++ % ProbeInterval;
+    if (this->ElementCalls >= this->ProbeInterval)
+    {
+      this->ElementCalls = 0;
+    }
+    const long phase = this->ElementCalls++;
     const bool probing = phase < 2 * ProbeLength;
     const bool threaded = probing ? phase >= ProbeLength : this->PreferThreads;
     const auto start = std::chrono::steady_clock::now();
@@ -375,7 +385,17 @@ void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Poin
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (phase == 2 * ProbeLength - 1)
       {
+        const bool wasSerial = !this->PreferThreads;
         this->PreferThreads = this->ProbeSeconds[1] < this->ProbeSeconds[0];
+        if (this->PreferThreads)
+        {
+          this->ProbeInterval = ThreadedInterval;
+        }
+        else
+        {
+          this->ProbeInterval =
+            wasSerial ? std::min(2 * this->ProbeInterval, LongestSerialInterval) : SerialInterval;
+        }
         this->ProbeSeconds[0] = this->ProbeSeconds[1] = 0.0;
       }
     }
