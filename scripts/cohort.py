@@ -503,6 +503,8 @@ def main():
     imported = time.perf_counter() - imported
 
     rank, ranks, comm = controller()
+    if ranks > 1:  # one closure per rank and core: the solver's own threads would contend
+        os.environ.setdefault("MITRALKIT_THREADS", "1")
     startup = process_age()
     started = time.perf_counter()
     clouds = sorted(glob.glob(os.path.join(args.clouds, "*.csv")))

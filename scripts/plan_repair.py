@@ -59,7 +59,7 @@ POLL = 0.02  # s between looks at the queue
 # ValveClosure's pressure increments for the plan: its own default. 10 would cut a closure's
 # work by about a third, but moves coaptation heights by up to 8 % (ring-30 on the P2-prolapse
 # sample: 3.61 mm at 10, 3.35 mm at 20) and so reorders candidates whose heights lie within
-# that (docs/sections/plan-gui.md); --load-steps / LoadSteps trade that for speed.
+# that (README, Repair planning); --load-steps / LoadSteps trade that for speed.
 LOAD_STEPS = 20
 
 
@@ -451,6 +451,7 @@ def spawn(arguments):
     import mitralkit
     package_dir = os.path.dirname(os.path.dirname(os.path.abspath(mitralkit.__file__)))
     env = dict(os.environ)
+    env.setdefault("MITRALKIT_THREADS", "1")  # the workers share the cores: one thread each
     env["PYTHONPATH"] = os.pathsep.join([package_dir, HERE] + [
         p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p])
     return subprocess.Popen([worker_python(), os.path.abspath(__file__)] + arguments, env=env,
