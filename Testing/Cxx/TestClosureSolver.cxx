@@ -24,7 +24,7 @@ using mitral::Point3;
 
 namespace
 {
-const double Pi = 3.14159265358979323846;
+using mitral::Pi;
 
 bool AllFinite(const ClosureState& state)
 {

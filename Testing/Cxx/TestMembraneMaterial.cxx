@@ -6,6 +6,7 @@
 #include "TestHarness.h"
 
 #include "DeckOptions.h"
+#include "Geometry.h"
 #include "LeafletMaterial.h"
 #include "MembraneMaterial.h"
 
@@ -111,7 +112,7 @@ void TestFungWrinkled()
   double lowest = HUGE_VAL;
   for (int k = 0; k < 3600; ++k)
   {
-    const double phi = M_PI * k / 3600.0;
+    const double phi = mitral::Pi * k / 3600.0;
     lowest = std::min(lowest, relaxed(std::cos(phi), std::sin(phi)));
   }
   CHECK(best <= lowest + 1e-9);

@@ -3,6 +3,7 @@
 // closed curves and point lists, labels, units, the markup choice, undefined points, and every
 // bad file of its contract (message and empty output).
 #include "FilterTestUtilities.h"
+#include "Geometry.h"
 #include "MarkupsTestFiles.h"
 #include "TestHarness.h"
 #include "vtkSlicerMarkupsReader.h"
@@ -32,7 +33,7 @@ std::vector<MarkupPoint> Ring(int count)
   std::vector<MarkupPoint> points;
   for (int k = 0; k < count; ++k)
   {
-    const double t = 2.0 * 3.14159265358979 * k / count;
+    const double t = 2.0 * mitral::Pi * k / count;
     points.push_back({ 14.0 * std::cos(t) + 3.5,
                        17.0 * std::sin(t) - 120.25,
                        3.0 * std::cos(2 * t) + 40.0,

@@ -166,7 +166,12 @@ def main():
     print("two independent processes took %s cases" % taken)
     check(sum(taken) == cases, "independent processes ran %s cases, expected %d in all" % (taken, cases))
     check(all(process.returncode == 1 for process in processes), "independent exit status")
-    check(without_timing(table(shared)) == without_timing(table(serial)), "independent CSV differs")
+    independent, alone = without_timing(table(shared)), without_timing(table(serial))
+    differences = ["%s %s: %s" % (key, name, (independent.get(key, {}).get(name), value))
+                   for key, row in alone.items() for name, value in row.items()
+                   if independent.get(key, {}).get(name) != value]
+    check(independent.keys() == alone.keys() and not differences,
+          "independent CSV differs from the serial one: %s" % "; ".join(differences[:8]))
 
     # Every repair procedure on every good valve, and a chained one: each case is done (its
     # filter is in this build), and its row carries the repair's figures.
