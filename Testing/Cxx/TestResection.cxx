@@ -3,6 +3,7 @@
 // known by hand (a wedge from the free edge and a full-height strip, with chordae), moved
 // rigidly, on the outcomes without a cut, on the region builders, and on the analytic valve.
 #include "DeckTestModels.h"
+#include "FlatLeafletGrid.h"
 #include "Resection.h"
 #include "TestHarness.h"
 
@@ -15,13 +16,9 @@ using mitral::Point3;
 
 namespace
 {
-constexpr int Columns = 13; // x = 0 ... 12 mm
-constexpr int Rows = 7;     // z = 0 (annulus) ... -6 mm (free edge)
-
-int NodeId(int column, int row)
-{
-  return column * Rows + row;
-}
+using flatleaflet::Columns;
+using flatleaflet::NodeId;
+using flatleaflet::Rows;
 
 /// A flat leaflet in the plane y = 0: 12 × 6 unit quads, annulus on top (z = 0), free edge at
 /// z = -6. Each free-edge node carries a chord of two trusses (free edge → middle → tip; tip 1
@@ -30,27 +27,7 @@ int NodeId(int column, int row)
 /// leaflet lies on the valve's −y side, its x growing clockwise seen from the atrium.
 mitral::ResectionInput FlatLeaflet()
 {
-  mitral::ResectionInput mesh;
-  for (int c = 0; c < Columns; ++c)
-  {
-    for (int r = 0; r < Rows; ++r)
-    {
-      mesh.Nodes.emplace_back(c, 0.0, -r);
-      mesh.Annulus.push_back(r == 0);
-      mesh.FreeEdge.push_back(r == Rows - 1);
-    }
-  }
-  for (int c = 0; c + 1 < Columns; ++c)
-  {
-    for (int r = 0; r + 1 < Rows; ++r)
-    {
-      for (int id : { NodeId(c, r), NodeId(c, r + 1), NodeId(c + 1, r + 1), NodeId(c + 1, r) })
-      {
-        mesh.ShellConnectivity.push_back(id);
-      }
-      mesh.ShellOffsets.push_back(static_cast<int>(mesh.ShellConnectivity.size()));
-    }
-  }
+  mitral::ResectionInput mesh = flatleaflet::Shell();
   auto addNode = [&mesh](const Point3& x)
   {
     mesh.Nodes.push_back(x);
@@ -84,9 +61,6 @@ mitral::ResectionInput FlatLeaflet()
   mesh.Papillary2.resize(mesh.Nodes.size(), 0.0);
   mesh.Papillary1[static_cast<std::size_t>(tip1)] = 1.0;
   mesh.Papillary2[static_cast<std::size_t>(tip2)] = 1.0;
-  mesh.HasFrame = true;
-  mesh.FrameOrigin = Point3(6.0, 20.0, 0.0);
-  mesh.FrameAxis = Point3::UnitZ();
   return mesh;
 }
 

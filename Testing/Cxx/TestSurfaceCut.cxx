@@ -4,6 +4,7 @@
 // node diagonals. The nodes on a plane are kept and marked as on it, no edge is split at them
 // (no zero-length new node), and they bound the cut edge that the suture pairs are made from;
 // the same within the tolerance once the grid and the planes are moved rigidly.
+#include "FlatLeafletGrid.h"
 #include "Resection.h"
 #include "SuturePairing.h"
 #include "TestHarness.h"
@@ -15,43 +16,9 @@ using mitral::Point3;
 
 namespace
 {
-constexpr int Columns = 13; // x = 0 ... 12 mm
-constexpr int Rows = 7;     // z = 0 (annulus) ... -6 mm (free edge)
-
-int NodeId(int column, int row)
-{
-  return column * Rows + row;
-}
-
-/// A flat leaflet in the plane y = 0 (12 × 6 unit quads), annulus on top, free edge at z = -6.
-mitral::ResectionInput Grid()
-{
-  mitral::ResectionInput mesh;
-  for (int c = 0; c < Columns; ++c)
-  {
-    for (int r = 0; r < Rows; ++r)
-    {
-      mesh.Nodes.emplace_back(c, 0.0, -r);
-      mesh.Annulus.push_back(r == 0);
-      mesh.FreeEdge.push_back(r == Rows - 1);
-    }
-  }
-  for (int c = 0; c + 1 < Columns; ++c)
-  {
-    for (int r = 0; r + 1 < Rows; ++r)
-    {
-      for (int id : { NodeId(c, r), NodeId(c, r + 1), NodeId(c + 1, r + 1), NodeId(c + 1, r) })
-      {
-        mesh.ShellConnectivity.push_back(id);
-      }
-      mesh.ShellOffsets.push_back(static_cast<int>(mesh.ShellConnectivity.size()));
-    }
-  }
-  mesh.HasFrame = true;
-  mesh.FrameOrigin = Point3(6.0, 20.0, 0.0);
-  mesh.FrameAxis = Point3::UnitZ();
-  return mesh;
-}
+using flatleaflet::Columns;
+using flatleaflet::NodeId;
+using flatleaflet::Rows;
 
 /// The wedge between the diagonals x − z = 8 and x + z = 4 below their meeting node (6, 0, −2):
 /// it removes x − z > 8 and x + z < 4, a triangle 8 mm wide on the free edge, 4 mm high, 16 mm².
@@ -103,7 +70,7 @@ double KeptArea(const mitral::SurfaceCut& cut, const std::vector<mitral::CutFace
 /// between its nodes), on the grid as given or moved by @p move.
 void CheckDiagonalWedge(double snapFraction, const Eigen::Isometry3d& move)
 {
-  mitral::ResectionInput mesh = Grid();
+  mitral::ResectionInput mesh = flatleaflet::Shell();
   for (Point3& p : mesh.Nodes)
   {
     p = move * p;
@@ -176,7 +143,7 @@ void TestDiagonalWedge()
 
 void TestColumnStrip()
 {
-  const mitral::ResectionInput mesh = Grid();
+  const mitral::ResectionInput mesh = flatleaflet::Shell();
   const mitral::ResectionResult r = Run(mesh, ColumnStrip(), 0.0);
   CHECK(r.Outcome == mitral::ResectionOutcome::Resected);
   const mitral::SurfaceCut& cut = r.Cut;
@@ -218,13 +185,13 @@ void TestTolerance()
 {
   std::vector<mitral::HalfSpace> region = ColumnStrip();
   region[0].Origin.x() += 1e-12;
-  const mitral::ResectionResult near = Run(Grid(), region, 0.0);
+  const mitral::ResectionResult near = Run(flatleaflet::Shell(), region, 0.0);
   CHECK(near.Cut.NewNodes.empty() && near.Measures.SuturePairCount == 7);
   region[0].Origin.x() = 4.0 + 1e-3;
-  const mitral::ResectionResult cut = Run(Grid(), region, 0.0);
+  const mitral::ResectionResult cut = Run(flatleaflet::Shell(), region, 0.0);
   CHECK(cut.Cut.NewNodes.size() == 7); // one on each edge of row r crossing x = 4.001
   CHECK(cut.Cut.OnPlane[static_cast<std::size_t>(NodeId(4, 0))] == 0u);
-  const mitral::ResectionResult snapped = Run(Grid(), region, 0.2);
+  const mitral::ResectionResult snapped = Run(flatleaflet::Shell(), region, 0.2);
   CHECK(snapped.Cut.NewNodes.empty() && snapped.Measures.SnappedNodeCount == 7);
 }
 }
