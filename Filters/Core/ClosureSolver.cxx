@@ -52,6 +52,18 @@ constexpr double DampingScale = 0.5;
 /// its residual is more than this many times the previous state's.
 constexpr int PredictorStart = 3;
 constexpr double PredictorLimit = 30.0;
+/// A step stops, unconverged, when its best residual has not fallen below
+/// StagnationProgress × its value StagnationWindow iterations earlier (checked
+/// every half window). On the samples' and the valve family's repairs, a step
+/// that converges lowers its best residual to at most 0.66 × in every 2500
+/// iterations; one that cannot reach equilibrium (a stitch or a ring that
+/// stretches tissue past what the Fung law lets it carry) stays within a few
+/// per cent of its best for the rest of the MaximumIterations, which this stop
+/// saves.
+constexpr int StagnationWindow = 5000;
+constexpr double StagnationProgress = 0.9;
+constexpr const char* StagnationNote = ", less than 10 % lower over the last 5000 iterations";
+static_assert(StagnationWindow == 5000 && StagnationProgress == 0.9, "StagnationNote names them");
 /// Progress is reported every this many iterations.
 constexpr int ProgressInterval = 64;
 /// With threads, the element loops now and then run ProbeLength iterations
@@ -147,6 +159,7 @@ private:
   bool ContactModel = false;
   double ContactModulus = 0.0; ///< k_c (MPa / mm)
   bool AbortRequested = false;
+  bool Stagnated = false; ///< the last Relax stopped for want of progress
 };
 
 void Solver::Setup(std::vector<std::string>& warnings)
@@ -432,6 +445,11 @@ bool Solver::Relax(double pressure,
   }
   double massNorm = 0.0; // vᵀ M v of the last update
   double damping = 0.0;
+  // The best residual so far, and its value at the last two half-window
+  // checkpoints (oldest first).
+  double best = std::numeric_limits<double>::infinity();
+  double checkpoints[2] = { best, best };
+  this->Stagnated = false;
   for (int it = 0; it < this->Options.MaximumIterations; ++it)
   {
     const bool ramping = ramp && it < PrescribedRamp;
@@ -487,6 +505,17 @@ bool Solver::Relax(double pressure,
     if (!ramping && residual <= this->Options.Tolerance * (ramp ? PrescribedToleranceFactor : 1.0))
     {
       return true;
+    }
+    best = std::min(best, residual);
+    if (it > 0 && it % (StagnationWindow / 2) == 0)
+    {
+      if (!ramping && best > StagnationProgress * checkpoints[0])
+      {
+        this->Stagnated = true;
+        return false;
+      }
+      checkpoints[0] = checkpoints[1];
+      checkpoints[1] = best;
     }
     if (report && it % ProgressInterval == 0 && it > 0 && !report(it))
     {
@@ -648,15 +677,16 @@ void Solver::Run(ClosureResult& result, const std::function<bool(double)>& progr
   result.States.push_back(std::move(first));
   if (!converged)
   {
-    char text[160];
+    char text[240];
     std::snprintf(text,
                   sizeof text,
                   "stopped at 0 of %.1f mmHg: the prescribed motions did not "
                   "reach equilibrium "
-                  "in %d iterations (residual %.3g)",
+                  "in %d iterations (residual %.3g%s)",
                   this->Options.PeakPressure,
                   iterations,
-                  residual);
+                  residual,
+                  this->Stagnated ? StagnationNote : "");
     result.Warnings.push_back(text);
     finish(false);
     return;
@@ -697,17 +727,17 @@ void Solver::Run(ClosureResult& result, const std::function<bool(double)>& progr
         result.Aborted = true;
         break;
       }
-      char text[200];
+      char text[240];
       std::snprintf(text,
                     sizeof text,
                     "stopped at %.1f of %.1f mmHg: the load step to %.1f mmHg "
-                    "did not converge "
-                    "in %d iterations (residual %.3g)",
+                    "did not converge in %d iterations (residual %.3g%s)",
                     this->Options.PeakPressure * (step - 1) / steps,
                     this->Options.PeakPressure,
                     this->Options.PeakPressure * step / steps,
                     iterations,
-                    residual);
+                    residual,
+                    this->Stagnated ? StagnationNote : "");
       result.Warnings.push_back(text);
       this->Contact.Invalidate();
       finish(false);

@@ -879,6 +879,28 @@ void TestBadInput()
       CHECK_NEAR(r.PressureReached, r.States.back().Pressure, 0.0);
     }
   }
+  // No equilibrium within reach: a disc held by one rim node under a follower pressure swings
+  // about it for ever. The step stops once its best residual has fallen by less than 10 % in
+  // 5000 iterations, long before the iteration cap, and says so.
+  {
+    FEModel pinned = Disc(10.0, 6);
+    pinned.NodeSets = { { "ANNULUS", { pinned.GetNumberOfNodes() - 1 } } };
+    ClosureOptions loose = o;
+    loose.LoadSteps = 2;
+    const ClosureResult r = SolveClosure(pinned, loose);
+    std::cout << "pinned disc: " << r.Iterations << " iterations, "
+              << (r.Warnings.empty() ? std::string("no warning") : r.Warnings.back()) << "\n";
+    CHECK(r.Error.empty());
+    CHECK(!r.Converged);
+    CHECK(!r.Aborted);
+    CHECK(r.Iterations >= 5000);
+    CHECK(r.Iterations <= 12500);
+    CHECK(r.Iterations < loose.MaximumIterations);
+    CHECK(!r.Warnings.empty() &&
+          r.Warnings.back().find("less than 10 % lower over the last 5000 iterations") !=
+            std::string::npos);
+    CHECK(r.States.size() == 1u && r.States[0].Converged && AllFinite(r.States[0]));
+  }
   // A step that cannot converge in the cap: stops, keeps the last converged state, says where.
   {
     const Funnel f = MakeFunnel(true);
