@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkChordaeEdit.h"
 
+#include "MeshTransfer.h"
+
 #include "ChordaeEditing.h"
 #include "MitralArrays.h"
 #include "MitralDeckModel.h"
@@ -167,25 +169,24 @@ int vtkChordaeEdit::RequestData(vtkInformation*,
   vtkCellData* inCD = input->GetCellData();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkPointData* outPD = output->GetPointData();
-  outPD->CopyAllocate(inPD, pointCount);
+  std::vector<vtkIdType> keptNodes, keptCells;
   for (vtkIdType p = 0; p < pointCount; ++p)
   {
     if (edit.NewNodeId[static_cast<std::size_t>(p)] >= 0)
     {
-      outPD->CopyData(inPD, p, points->InsertNextPoint(input->GetPoint(p)));
+      keptNodes.push_back(p);
+      points->InsertNextPoint(input->GetPoint(p));
     }
   }
   for (const mitral::Point3& node : edit.AddedNodes)
   {
-    outPD->NullData(points->InsertNextPoint(node.data()));
+    points->InsertNextPoint(node.data());
   }
+  vtkPointData* outPD = output->GetPointData();
+  mitral::CopyTuples(inPD, keptNodes, outPD);
+  mitral::AppendNullTuples(outPD, static_cast<vtkIdType>(edit.AddedNodes.size()));
   output->SetPoints(points);
   output->Allocate(cellCount);
-  vtkCellData* outCD = output->GetCellData();
-  outCD->CopyFieldOff("ELSET_NEOCHORDAE");
-  outCD->CopyFieldOff("RestLength");
-  outCD->CopyAllocate(inCD, cellCount);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < cellCount; ++c)
   {
@@ -196,14 +197,20 @@ int vtkChordaeEdit::RequestData(vtkInformation*,
       {
         ids->SetId(k, edit.NewNodeId[static_cast<std::size_t>(ids->GetId(k))]);
       }
-      outCD->CopyData(inCD, c, output->InsertNextCell(input->GetCellType(c), ids));
+      output->InsertNextCell(input->GetCellType(c), ids);
+      keptCells.push_back(c);
     }
   }
   for (const auto& line : edit.AddedLines)
   {
     const vtkIdType ends[2] = { line[0], line[1] };
-    outCD->NullData(output->InsertNextCell(VTK_LINE, 2, ends));
+    output->InsertNextCell(VTK_LINE, 2, ends);
   }
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyFieldOff("ELSET_NEOCHORDAE");
+  outCD->CopyFieldOff("RestLength");
+  mitral::CopyTuples(inCD, keptCells, outCD);
+  mitral::AppendNullTuples(outCD, static_cast<vtkIdType>(edit.AddedLines.size()));
   vtkNew<vtkDoubleArray> restLength;
   restLength->SetName("RestLength");
   restLength->SetNumberOfValues(output->GetNumberOfCells());

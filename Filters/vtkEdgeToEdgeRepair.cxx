@@ -2,6 +2,7 @@
 #include "vtkEdgeToEdgeRepair.h"
 
 #include "EdgeToEdgeStitch.h"
+#include "MeshTransfer.h"
 #include "MitralArrays.h"
 #include "MitralParallel.h"
 
@@ -165,23 +166,25 @@ int vtkEdgeToEdgeRepair::RequestData(vtkInformation*,
   outPD->AddArray(mitral::NewVectorArray("StitchDisplacement", stitched.Displacement));
 
   // Cells: the leaflet faces (split ones as triangles), then the other elements unchanged.
-  vtkCellData* outCD = output->GetCellData();
   const vtkIdType cells = static_cast<vtkIdType>(mesh.Kept.size() + otherCells.size());
-  outCD->CopyAllocate(inCD, cells);
+  std::vector<vtkIdType> sources;
+  sources.reserve(static_cast<std::size_t>(cells));
   output->Allocate(cells);
   for (const mitral::CutFace& face : mesh.Kept)
   {
     const vtkIdType parent = leafletCell[static_cast<std::size_t>(face.Parent)];
     ids->SetNumberOfIds(static_cast<vtkIdType>(face.Nodes.size()));
     std::copy(face.Nodes.begin(), face.Nodes.end(), ids->GetPointer(0));
-    const int type = face.Original ? input->GetCellType(parent) : VTK_TRIANGLE;
-    outCD->CopyData(inCD, parent, output->InsertNextCell(type, ids));
+    output->InsertNextCell(face.Original ? input->GetCellType(parent) : VTK_TRIANGLE, ids);
+    sources.push_back(parent);
   }
   for (vtkIdType c : otherCells)
   {
     input->GetCellPoints(c, ids);
-    outCD->CopyData(inCD, c, output->InsertNextCell(input->GetCellType(c), ids));
+    output->InsertNextCell(input->GetCellType(c), ids);
+    sources.push_back(c);
   }
+  mitral::CopyTuples(inCD, sources, output->GetCellData());
   this->UpdateProgress(0.9);
 
   vtkFieldData* fieldData = output->GetFieldData();
