@@ -31,7 +31,8 @@ BAD = {"bad_empty": "is an empty file",
        "bad_nan": "non-finite"}
 REPAIRS = {"ring-auto": "Annuloplasty", "ring-28": "Annuloplasty",
           "edge-to-edge-A2P2": "EdgeToEdgeRepair", "neochordae-P2": "ChordaeEdit",
-          "rupture-P2": "ChordaeEdit", "quadrangular-P2+ring-auto": "Annuloplasty"}
+          "rupture-P2": "ChordaeEdit", "quadrangular-P2+ring-auto": "Annuloplasty",
+          "rupture-P2+neochordae-P2+ring-auto": "ChordaeEdit"}
 
 
 def write_cloud(path, points):
@@ -184,6 +185,11 @@ def main():
             row = rows[(valve, procedure)]
             check(row["status"] == "done", "%s on %s (%s): %s %s" % (
                 procedure, valve, needed, row["status"], row["error"]))
+    for valve in good:  # the flail scallop repaired with neochordae under a ring
+        row = rows[(valve, "rupture-P2+neochordae-P2+ring-auto")]
+        check(float(row["NeochordCount"]) >= 1 and float(row["RingSize"]) >= 24,
+              "%s: rupture, neochordae and ring: %s neochordae, ring %s" % (
+                  valve, row["NeochordCount"], row["RingSize"]))
     print("%d repair cases done on %d valves" % (len(REPAIRS) * len(good), len(good)))
     # The same in the CalculiX dialect: both dialects' decks of every repair are then read back
     # by meshio (decks.AllReadByMeshio).
