@@ -3,13 +3,14 @@
 //
 //   MitralBenchmark CLOUD.csv AROUND DOWN OUT_DIR [REPEATS]
 //   MitralBenchmark CLOUD.csv interactive [REPEATS]
-//   MitralBenchmark CLOUD.csv closure [MAX_TRIANGLES] [REPEATS]
+//   MitralBenchmark CLOUD.csv closure [MAX_TRIANGLES] [REPEATS] [MIN_TRIANGLES]
 //
 // Rows: step, output cells, median seconds, seconds per million output cells, MB/s (writer);
 // the last line is the process's peak resident memory and the size of the final mesh, so that a
 // driver running one size per process can compare them (scripts/benchmark.sh). The closure
 // mode closes the valve (leaflet, chordae, ValveClosure at its defaults) at the default
-// resolution and at refinements up to MAX_TRIANGLES (default 54 000) and prints, per size,
+// resolution and at refinements up to MAX_TRIANGLES (default 54 000; from MIN_TRIANGLES, default
+// 0, to time one large size alone) and prints, per size,
 // nodes, triangles, iterations, the solve's time, its time per node and per node-iteration.
 #include "vtkAbaqusWriter.h"
 #include "vtkChordaeGenerator.h"
@@ -140,8 +141,9 @@ double TableValue(vtkDataObject* data, const char* measure)
 }
 
 /// ValveClosure at its defaults on the leaflet at the default resolution and finer ones (the
-/// rows' and columns' counts grown alike), up to @p maximumTriangles leaflet triangles.
-int BenchmarkClosure(vtkPolyData* cloud, int maximumTriangles, int repeats)
+/// rows' and columns' counts grown alike), from @p minimumTriangles up to @p maximumTriangles
+/// leaflet triangles.
+int BenchmarkClosure(vtkPolyData* cloud, int maximumTriangles, int repeats, int minimumTriangles)
 {
   const int sizes[][2] = { { 120, 15 }, { 170, 21 }, { 240, 30 }, { 340, 42 }, { 480, 57 } };
   std::printf("| leaflet | triangles | nodes | mmHg | iterations | ValveClosure s | solve s | "
@@ -157,6 +159,10 @@ int BenchmarkClosure(vtkPolyData* cloud, int maximumTriangles, int repeats)
     if (triangles > maximumTriangles)
     {
       break;
+    }
+    if (triangles < minimumTriangles)
+    {
+      continue;
     }
     vtkNew<vtkPointCloudToLeaflet> leaflet;
     leaflet->SetInputData(cloud);
@@ -228,15 +234,17 @@ int main(int argc, char* argv[])
     std::fprintf(
       stderr,
       "usage: %s CLOUD.csv AROUND DOWN OUT_DIR [REPEATS] | CLOUD.csv interactive [REPEATS] | "
-      "CLOUD.csv closure [MAX_TRIANGLES] [REPEATS]\n",
+      "CLOUD.csv closure [MAX_TRIANGLES] [REPEATS] [MIN_TRIANGLES]\n",
       argv[0]);
     return 2;
   }
   vtkSmartPointer<vtkPolyData> cloud = ReadCloud(argv[1]);
   if (std::string(argv[2]) == "closure")
   {
-    return BenchmarkClosure(
-      cloud, argc > 3 ? std::atoi(argv[3]) : 54000, argc > 4 ? std::max(1, std::atoi(argv[4])) : 1);
+    return BenchmarkClosure(cloud,
+                            argc > 3 ? std::atoi(argv[3]) : 54000,
+                            argc > 4 ? std::max(1, std::atoi(argv[4])) : 1,
+                            argc > 5 ? std::atoi(argv[5]) : 0);
   }
   const bool interactive = std::string(argv[2]) == "interactive";
   const int around = interactive ? 120 : std::atoi(argv[2]);
