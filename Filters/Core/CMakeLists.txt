@@ -28,7 +28,7 @@ add_library(MitralKitCore STATIC
   ClosureMeasures.cxx
   ClosureSolver.cxx
   MembraneMaterial.cxx MembraneElements.cxx BendingHinges.cxx ChordaeCables.cxx LeafletContact.cxx
-  ClosureValidation.cxx
+  ClosureValidation.cxx LeafletIntersections.cxx
   ClosureThreads.cxx
   SystolicChordLength.cxx
   FrdResults.cxx)

@@ -10,10 +10,12 @@
 #include "ClosureThreads.h"
 #include "ClosureValidation.h"
 #include "LeafletContact.h"
+#include "LeafletIntersections.h"
 #include "MembraneElements.h"
 #include "NodalAssembly.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -244,6 +246,19 @@ void Solver::Setup(std::vector<std::string>& warnings)
                                    this->CollapsedTriangles,
                                    warnings);
   this->Normals.assign(this->Membranes.size(), Point3::Zero());
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(this->Membranes.size());
+  for (const Membrane& membrane : this->Membranes)
+  {
+    triangles.push_back({ membrane.Node[0], membrane.Node[1], membrane.Node[2] });
+  }
+  if (const int crossing = CountCrossingEdges(triangles, m.Nodes))
+  {
+    warnings.push_back("the leaflets already intersect in the input: " +
+                       std::to_string(crossing) +
+                       " leaflet edges pass through another leaflet triangle, and contact "
+                       "cannot separate them there");
+  }
   this->Hinges = BuildHinges(
     this->Membranes, this->Laws, m.Nodes, this->Options.BendingStiffness, this->Thickness);
   this->Chordae = BuildChordae(

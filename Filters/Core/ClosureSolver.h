@@ -62,6 +62,8 @@
  * two mesh edges or fewer away, once the prescribed motions are applied, nodes that they
  * brought together counting as one (its own neighbourhood, sutured or stitched tissue).
  * Contact is off while the prescribed motions are applied.
+ * Leaflets that already pass through each other in the input (LeafletIntersections.h: an edge
+ * through a triangle it does not touch) get a warning with the count of such edges.
  *
  * Supports: ANNULUS and PAPILLARY* nodes are held in place; a node with a prescribed motion
  * (the model's SutureDisplacement plus PrescribedMotions, and every CUT_EDGE_* node of a

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <vector>
@@ -849,6 +850,55 @@ void TestBadInput()
       warned = warned || w.find("no chordae") != std::string::npos;
     }
     CHECK(warned);
+  }
+  // Leaflets already through each other: a second disc standing upright through the first.
+  // A warning with the count of edges that pierce the other disc; none on one disc.
+  {
+    FEModel crossed = Disc(10.0, 6);
+    const FEModel upright = Disc(6.0, 4);
+    const int offset = crossed.GetNumberOfNodes();
+    for (const Point3& p : upright.Nodes)
+    {
+      crossed.Nodes.emplace_back(p.x(), 0.3, p.y() + 0.37); // upright, no node on either plane
+    }
+    for (int e = 0; e < upright.GetNumberOfElements(); ++e)
+    {
+      const int* c = &upright.Connectivity[upright.Offsets[e]];
+      crossed.AddElement(ElementKind::Triangle, { c[0] + offset, c[1] + offset, c[2] + offset });
+      crossed.FiberDirection.push_back(Point3(1, 0, 0));
+      crossed.CrossFiberDirection.push_back(Point3(0, 0, 1));
+    }
+    for (int id : upright.NodeSets[0].second)
+    {
+      crossed.NodeSets[0].second.push_back(id + offset);
+    }
+    crossed.ElementSets[0].second.clear();
+    for (int e = 0; e < crossed.GetNumberOfElements(); ++e)
+    {
+      crossed.ElementSets[0].second.push_back(e);
+    }
+    ClosureOptions small = o;
+    small.PeakPressure = 1.0;
+    small.LoadSteps = 1;
+    small.MaximumIterations = 50;
+    const ClosureResult r = SolveClosure(crossed, small);
+    CHECK(r.Error.empty());
+    std::string found;
+    for (const std::string& w : r.Warnings)
+    {
+      found = w.find("already intersect") != std::string::npos ? w : found;
+    }
+    std::cout << "crossed discs: " << found << "\n";
+    // The upright disc (radius 6) crosses the flat one along |x| < 6: every upright edge that
+    // spans z = 0 and every flat edge that spans y = 0.3 within it, a few dozen.
+    const std::size_t at = found.find(": ");
+    const int count = at == std::string::npos ? 0 : std::atoi(found.c_str() + at + 2);
+    CHECK(count >= 10 && count <= 80);
+    const ClosureResult alone = SolveClosure(Disc(10.0, 6), small);
+    for (const std::string& w : alone.Warnings)
+    {
+      CHECK(w.find("already intersect") == std::string::npos);
+    }
   }
   // Abort from the progress callback: the states so far are kept and valid.
   {
