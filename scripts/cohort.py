@@ -554,6 +554,17 @@ def main():
     pending = sum(1 for row in mine if row is None)
     if rank == 0:
         path = write_csv(args.out, rows)
+        # Independent processes sharing a run (no communicator: a scheduler's array job) end at
+        # about the same time: this one may have read the rows just before another wrote its
+        # last one, and then replace that one's complete CSV with its own. So it reads again
+        # and writes again until what it wrote is all there is; the last process to write a
+        # row then always writes a CSV that holds it.
+        for _ in range(100):
+            latest = read_rows(args.out) if comm is None else rows
+            if latest == rows:
+                break
+            rows = latest
+            path = write_csv(args.out, rows)
         merged = time.perf_counter() - merged
         seconds = [float(row["seconds"]) for row in ran]
         timing = ("%.2f s per case (min %.2f, max %.2f)" % (
