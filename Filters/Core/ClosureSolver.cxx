@@ -55,17 +55,21 @@ constexpr double DampingScale = 0.5;
 constexpr int PredictorStart = 3;
 constexpr double PredictorLimit = 30.0;
 /// A step stops, unconverged, when its best residual has not fallen below
-/// StagnationProgress × its value StagnationWindow iterations earlier (checked
-/// every half window). On the samples' and the valve family's repairs, a step
+/// StagnationProgress × its value one window earlier (checked every half
+/// window). The window is StagnationWindow iterations, or StagnationPerNode ×
+/// the free nodes on a finer mesh: dynamic relaxation needs iterations in
+/// proportion to the nodes (about 2 per node over a whole solve), and its long
+/// transients (the leaflets swinging shut in the first load step: about 1700
+/// iterations at a residual near 1 on the default mesh) grow alike. On the
+/// samples' and the valve family's repairs at the default resolution, a step
 /// that converges lowers its best residual to at most 0.66 × in every 2500
 /// iterations; one that cannot reach equilibrium (a stitch or a ring that
 /// stretches tissue past what the Fung law lets it carry) stays within a few
 /// per cent of its best for the rest of the MaximumIterations, which this stop
 /// saves.
 constexpr int StagnationWindow = 5000;
+constexpr int StagnationPerNode = 2;
 constexpr double StagnationProgress = 0.9;
-constexpr const char* StagnationNote = ", less than 10 % lower over the last 5000 iterations";
-static_assert(StagnationWindow == 5000 && StagnationProgress == 0.9, "StagnationNote names them");
 /// Progress is reported every this many iterations.
 constexpr int ProgressInterval = 64;
 /// With threads, the element loops now and then run ProbeLength iterations
@@ -119,6 +123,13 @@ private:
              double& residual,
              const std::function<bool(int)>& report);
   ClosureState MakeState(double pressureMmHg, bool contact);
+  /// ", less than 10 % lower over the last N iterations" after a stop for want of progress.
+  std::string StagnationNote() const
+  {
+    return this->Stagnated ? ", less than 10 % lower over the last " +
+                               std::to_string(this->StagnationWindowUsed) + " iterations"
+                           : std::string();
+  }
   /// ‖R‖₂ over the free nodes at X (contact pairs brought up to date).
   double ResidualNorm(double pressure);
 
@@ -162,6 +173,7 @@ private:
   double ContactModulus = 0.0; ///< k_c (MPa / mm)
   bool AbortRequested = false;
   bool Stagnated = false; ///< the last Relax stopped for want of progress
+  int StagnationWindowUsed = StagnationWindow; ///< its window (iterations)
 };
 
 void Solver::Setup(std::vector<std::string>& warnings)
@@ -464,6 +476,11 @@ bool Solver::Relax(double pressure,
   // checkpoints (oldest first).
   double best = std::numeric_limits<double>::infinity();
   double checkpoints[2] = { best, best };
+  const int window = 2 * ((std::max(StagnationWindow,
+                                    StagnationPerNode * static_cast<int>(this->FreeNodes.size())) +
+                           1) /
+                          2);
+  this->StagnationWindowUsed = window;
   this->Stagnated = false;
   for (int it = 0; it < this->Options.MaximumIterations; ++it)
   {
@@ -522,7 +539,7 @@ bool Solver::Relax(double pressure,
       return true;
     }
     best = std::min(best, residual);
-    if (it > 0 && it % (StagnationWindow / 2) == 0)
+    if (it > 0 && it % (window / 2) == 0)
     {
       if (!ramping && best > StagnationProgress * checkpoints[0])
       {
@@ -701,7 +718,7 @@ void Solver::Run(ClosureResult& result, const std::function<bool(double)>& progr
                   this->Options.PeakPressure,
                   iterations,
                   residual,
-                  this->Stagnated ? StagnationNote : "");
+                  this->StagnationNote().c_str());
     result.Warnings.push_back(text);
     finish(false);
     return;
@@ -752,7 +769,7 @@ void Solver::Run(ClosureResult& result, const std::function<bool(double)>& progr
                     this->Options.PeakPressure * step / steps,
                     iterations,
                     residual,
-                    this->Stagnated ? StagnationNote : "");
+                    this->StagnationNote().c_str());
       result.Warnings.push_back(text);
       this->Contact.Invalidate();
       finish(false);

@@ -851,6 +851,22 @@ void TestBadInput()
     }
     CHECK(warned);
   }
+  // On a finer mesh the window grows to 2 iterations per free node: a pinned disc of 2611
+  // nodes (2610 free) is checked every 2610 iterations, not every 2500.
+  {
+    FEModel pinned = Disc(10.0, 29);
+    pinned.NodeSets = { { "ANNULUS", { pinned.GetNumberOfNodes() - 1 } } };
+    ClosureOptions loose = o;
+    loose.LoadSteps = 2;
+    const ClosureResult r = SolveClosure(pinned, loose);
+    std::cout << "finer pinned disc (" << pinned.GetNumberOfNodes() << " nodes): "
+              << r.Iterations << " iterations, "
+              << (r.Warnings.empty() ? std::string("no warning") : r.Warnings.back()) << "\n";
+    CHECK(!r.Converged);
+    CHECK(r.Iterations >= 3 * 2610 && r.Iterations % 2610 == 0);
+    CHECK(!r.Warnings.empty() &&
+          r.Warnings.back().find("over the last 5220 iterations") != std::string::npos);
+  }
   // Leaflets already through each other: a second disc standing upright through the first.
   // A warning with the count of edges that pierce the other disc; none on one disc.
   {
