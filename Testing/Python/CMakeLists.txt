@@ -206,6 +206,13 @@ foreach(case normal_valve dilated_annulus p2_prolapse)
     mitral_requires(ccx.${case}${variant} ccx)
   endforeach()
 endforeach()
+# The stitch's own step (the stitched nodes driven together, then held) before the pressure.
+list(APPEND sample_decks "${decks}/normal_valve_edge_to_edge.inp")
+add_test(NAME ccx.normal_valve_edge_to_edge
+  COMMAND /usr/bin/python3 "${here}/run_ccx_check.py" "${decks}/normal_valve_edge_to_edge.inp" --ccx "${CCX}" --timeout 900)
+set_tests_properties(ccx.normal_valve_edge_to_edge PROPERTIES
+  FIXTURES_REQUIRED sample_decks TIMEOUT 960 PASS_REGULAR_EXPRESSION "PASSED" LABELS ccx)
+mitral_requires(ccx.normal_valve_edge_to_edge ccx)
 mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
 set(reader_dir "${CMAKE_CURRENT_BINARY_DIR}/reader_check")
 mitral_python_test(ccx.ResultsReader

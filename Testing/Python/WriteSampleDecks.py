@@ -1,6 +1,7 @@
 """Writes the CalculiX decks the ccx tests solve: the three sample valves, intact and after a
 P2 quadrangular resection, leaflet + chordae, with the default writer properties (the intact
-dilated valve at half the peak pressure, see below).
+dilated valve at half the peak pressure, see below), and the normal valve with the default
+A2-P2 edge-to-edge stitch.
 
     pvpython WriteSampleDecks.py OUTPUT_DIR
 """
@@ -26,6 +27,12 @@ def main():
         SaveData(os.path.join(out, case + "_p2_resection.inp"), proxy=ChordaeGenerator(Input=clip),
                  Dialect="CalculiX")
         print("wrote the CalculiX decks of", case)
+    # A repair procedure beyond resection: the default A2-P2 stitch on the normal valve.
+    valve = ChordaeGenerator(Input=PointCloudToLeaflet(
+        Input=CSVReader(FileName=[mitraltest.sample("normal_valve")])))
+    SaveData(os.path.join(out, "normal_valve_edge_to_edge.inp"), proxy=EdgeToEdgeRepair(Input=valve),
+             Dialect="CalculiX")
+    print("wrote the CalculiX deck of normal_valve with an edge-to-edge stitch")
 
 
 mitraltest.run(main)
