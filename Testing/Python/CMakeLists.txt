@@ -206,13 +206,16 @@ foreach(case normal_valve dilated_annulus p2_prolapse)
     mitral_requires(ccx.${case}${variant} ccx)
   endforeach()
 endforeach()
-# The stitch's own step (the stitched nodes driven together, then held) before the pressure.
-list(APPEND sample_decks "${decks}/normal_valve_edge_to_edge.inp")
-add_test(NAME ccx.normal_valve_edge_to_edge
-  COMMAND /usr/bin/python3 "${here}/run_ccx_check.py" "${decks}/normal_valve_edge_to_edge.inp" --ccx "${CCX}" --timeout 900)
-set_tests_properties(ccx.normal_valve_edge_to_edge PROPERTIES
-  FIXTURES_REQUIRED sample_decks TIMEOUT 960 PASS_REGULAR_EXPRESSION "PASSED" LABELS ccx)
-mitral_requires(ccx.normal_valve_edge_to_edge ccx)
+# Repairs beyond resection on the normal valve: the A2-P2 stitch (its own step, the stitched
+# nodes driven together and then held, before the pressure) and a flail P2 (its chordae cut).
+foreach(repair edge_to_edge rupture_p2)
+  list(APPEND sample_decks "${decks}/normal_valve_${repair}.inp")
+  add_test(NAME ccx.normal_valve_${repair}
+    COMMAND /usr/bin/python3 "${here}/run_ccx_check.py" "${decks}/normal_valve_${repair}.inp" --ccx "${CCX}" --timeout 900)
+  set_tests_properties(ccx.normal_valve_${repair} PROPERTIES
+    FIXTURES_REQUIRED sample_decks TIMEOUT 960 PASS_REGULAR_EXPRESSION "PASSED" LABELS ccx)
+  mitral_requires(ccx.normal_valve_${repair} ccx)
+endforeach()
 mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
 set(reader_dir "${CMAKE_CURRENT_BINARY_DIR}/reader_check")
 mitral_python_test(ccx.ResultsReader

@@ -1,7 +1,7 @@
 """Writes the CalculiX decks the ccx tests solve: the three sample valves, intact and after a
 P2 quadrangular resection, leaflet + chordae, with the default writer properties (the intact
 dilated valve at half the peak pressure, see below), and the normal valve with the default
-A2-P2 edge-to-edge stitch.
+A2-P2 edge-to-edge stitch and with its P2 chordae cut.
 
     pvpython WriteSampleDecks.py OUTPUT_DIR
 """
@@ -32,7 +32,10 @@ def main():
         Input=CSVReader(FileName=[mitraltest.sample("normal_valve")])))
     SaveData(os.path.join(out, "normal_valve_edge_to_edge.inp"), proxy=EdgeToEdgeRepair(Input=valve),
              Dialect="CalculiX")
-    print("wrote the CalculiX deck of normal_valve with an edge-to-edge stitch")
+    # And a flail P2: its chordae cut (ChordaeEdit).
+    SaveData(os.path.join(out, "normal_valve_rupture_p2.inp"),
+             proxy=ChordaeEdit(Input=valve, CutChordae=1, Segment="P2"), Dialect="CalculiX")
+    print("wrote the CalculiX decks of normal_valve with an edge-to-edge stitch and a flail P2")
 
 
 mitraltest.run(main)
