@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mitral
 {
@@ -125,5 +126,52 @@ void BoxGrid::Candidates(const Point3& low, const Point3& high, std::vector<int>
     }
   }
   std::sort(boxes.begin(), boxes.end());
+}
+
+namespace
+{
+std::vector<Point3> Corners(const std::vector<std::array<Point3, 3>>& triangles, bool high)
+{
+  std::vector<Point3> out;
+  out.reserve(triangles.size());
+  for (const std::array<Point3, 3>& t : triangles)
+  {
+    out.push_back(high ? Point3(t[0].cwiseMax(t[1]).cwiseMax(t[2]))
+                        : Point3(t[0].cwiseMin(t[1]).cwiseMin(t[2])));
+  }
+  return out;
+}
+}
+
+TriangleGrid::TriangleGrid(std::vector<std::array<Point3, 3>> triangles)
+  : Triangles(std::move(triangles))
+  , Lows(Corners(this->Triangles, false))
+  , Highs(Corners(this->Triangles, true))
+  , Grid(this->Lows, this->Highs)
+{
+}
+
+int TriangleGrid::FirstCrossed(const Point3& p,
+                               const Point3& q,
+                               double margin,
+                               const std::function<bool(int)>& skip) const
+{
+  const Point3 low = p.cwiseMin(q);
+  const Point3 high = p.cwiseMax(q);
+  this->Grid.Candidates(low, high, this->Near);
+  for (const int f : this->Near)
+  {
+    if ((high.array() < this->Lows[f].array()).any() ||
+        (low.array() > this->Highs[f].array()).any() || (skip && skip(f)))
+    {
+      continue;
+    }
+    const std::array<Point3, 3>& t = this->Triangles[f];
+    if (SegmentCrossesTriangle(p, q, t[0], t[1], t[2], margin))
+    {
+      return f;
+    }
+  }
+  return -1;
 }
 }

@@ -3,13 +3,15 @@
  * @file BoxGrid.h
  * @brief Which of many axis-aligned boxes (the bounds of leaflet triangles, say) a query box
  * may overlap, without testing them all: a uniform grid of bins, each listing the boxes that
- * reach into it.
+ * reach into it; and, on it, which of many triangles a segment passes through.
  */
 #ifndef MitralKit_BoxGrid_h
 #define MitralKit_BoxGrid_h
 
 #include "Geometry.h"
 
+#include <array>
+#include <functional>
 #include <vector>
 
 namespace mitral
@@ -40,6 +42,30 @@ private:
   std::vector<int> Boxes;
   mutable std::vector<unsigned> Seen; ///< per box, the query that listed it last
   mutable unsigned Query = 0;
+};
+
+/// Triangles binned by their bounds (a BoxGrid), for asking which one a segment passes
+/// through.
+class TriangleGrid
+{
+public:
+  explicit TriangleGrid(std::vector<std::array<Point3, 3>> triangles);
+
+  /// The first triangle, in ascending order, that the segment (@p p, @p q) passes through
+  /// (SegmentCrossesTriangle with @p margin) and that @p skip (if set) does not leave out; -1
+  /// for none.
+  int FirstCrossed(const Point3& p,
+                   const Point3& q,
+                   double margin,
+                   const std::function<bool(int)>& skip = {}) const;
+
+  bool Empty() const { return this->Triangles.empty(); }
+
+private:
+  std::vector<std::array<Point3, 3>> Triangles;
+  std::vector<Point3> Lows, Highs;
+  BoxGrid Grid;
+  mutable std::vector<int> Near;
 };
 }
 

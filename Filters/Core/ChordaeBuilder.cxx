@@ -6,6 +6,7 @@
 #include "ValveMeasures.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -25,26 +26,12 @@ bool Flag(const std::vector<char>& flags, std::size_t k)
   return k < flags.size() && flags[k] != 0;
 }
 
-/// A triangle of the leaflet and the box around it.
-struct Facet
-{
-  Point3 Corners[3];
-  Point3 Low;
-  Point3 High;
-};
-
-void AddFacet(const Point3& a, const Point3& b, const Point3& c, std::vector<Facet>& facets)
-{
-  Facet facet{ { a, b, c }, a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c) };
-  facets.push_back(facet);
-}
-
 /// The triangles of the shells: a quad split along its shorter diagonal, as VTK intersects a
 /// line with a quad, any other polygon fanned from its first corner.
-std::vector<Facet> Facets(const std::vector<std::vector<int>>& shells,
-                          const std::vector<Point3>& points)
+std::vector<std::array<Point3, 3>> Facets(const std::vector<std::vector<int>>& shells,
+                                          const std::vector<Point3>& points)
 {
-  std::vector<Facet> facets;
+  std::vector<std::array<Point3, 3>> facets;
   facets.reserve(2 * shells.size());
   for (const std::vector<int>& face : shells)
   {
@@ -52,13 +39,13 @@ std::vector<Facet> Facets(const std::vector<std::vector<int>>& shells,
     { return points[static_cast<std::size_t>(face[k])]; };
     if (face.size() == 4 && (at(0) - at(2)).squaredNorm() > (at(1) - at(3)).squaredNorm())
     {
-      AddFacet(at(0), at(1), at(3), facets);
-      AddFacet(at(1), at(2), at(3), facets);
+      facets.push_back({ at(0), at(1), at(3) });
+      facets.push_back({ at(1), at(2), at(3) });
       continue;
     }
     for (std::size_t k = 1; k + 1 < face.size(); ++k)
     {
-      AddFacet(at(0), at(k), at(k + 1), facets);
+      facets.push_back({ at(0), at(k), at(k + 1) });
     }
   }
   return facets;
@@ -76,8 +63,8 @@ int CountChordsCrossing(const std::vector<std::vector<int>>& shells,
                         const std::vector<Point3>& points,
                         const Chordae& chordae)
 {
-  const std::vector<Facet> facets = Facets(shells, points);
-  if (facets.empty())
+  const TriangleGrid facets(Facets(shells, points));
+  if (facets.Empty())
   {
     return 0;
   }
@@ -87,15 +74,6 @@ int CountChordsCrossing(const std::vector<std::vector<int>>& shells,
     return id < existing ? points[static_cast<std::size_t>(id)]
                          : chordae.NewNodes[static_cast<std::size_t>(id - existing)];
   };
-  std::vector<Point3> lows;
-  std::vector<Point3> highs;
-  for (const Facet& facet : facets)
-  {
-    lows.push_back(facet.Low);
-    highs.push_back(facet.High);
-  }
-  const BoxGrid grid(lows, highs);
-  std::vector<int> near;
   // The leaflet's edges count as the leaflet: a chord through one crosses.
   constexpr double onEdge = -1e-9;
   int crossing = 0;
@@ -108,25 +86,7 @@ int CountChordsCrossing(const std::vector<std::vector<int>>& shells,
       const Point3 b = at(chord.Nodes[k + 1]);
       const double margin = std::min(0.05, 0.25 * (b - a).norm()); // mm kept off each end
       const Point3 d = (b - a).normalized() * margin;
-      const Point3 start = a + d;
-      const Point3 end = b - d;
-      const Point3 low = start.cwiseMin(end);
-      const Point3 high = start.cwiseMax(end);
-      grid.Candidates(low, high, near);
-      for (const int f : near)
-      {
-        const Facet& facet = facets[static_cast<std::size_t>(f)];
-        if ((high.array() < facet.Low.array()).any() || (low.array() > facet.High.array()).any())
-        {
-          continue;
-        }
-        if (SegmentCrossesTriangle(
-              start, end, facet.Corners[0], facet.Corners[1], facet.Corners[2], onEdge))
-        {
-          crosses = true;
-          break;
-        }
-      }
+      crosses = facets.FirstCrossed(a + d, b - d, onEdge) >= 0;
     }
     crossing += crosses ? 1 : 0;
   }
