@@ -126,9 +126,10 @@ private:
   /// ", less than 10 % lower over the last N iterations" after a stop for want of progress.
   std::string StagnationNote() const
   {
-    return this->Stagnated ? ", less than 10 % lower over the last " +
-                               std::to_string(this->StagnationWindowUsed) + " iterations"
-                           : std::string();
+    return this->Stagnated
+             ? ", less than " + std::to_string(std::lround(100.0 * (1.0 - StagnationProgress))) +
+                 " % lower over the last " + std::to_string(this->Stagnation) + " iterations"
+             : std::string();
   }
   /// ‖R‖₂ over the free nodes at X (contact pairs brought up to date).
   double ResidualNorm(double pressure);
@@ -173,7 +174,7 @@ private:
   double ContactModulus = 0.0; ///< k_c (MPa / mm)
   bool AbortRequested = false;
   bool Stagnated = false; ///< the last Relax stopped for want of progress
-  int StagnationWindowUsed = StagnationWindow; ///< its window (iterations)
+  int Stagnation = StagnationWindow; ///< the stop's window (iterations, even), from the free nodes
 };
 
 void Solver::Setup(std::vector<std::string>& warnings)
@@ -293,6 +294,8 @@ void Solver::Setup(std::vector<std::string>& warnings)
       this->FreeNodes.push_back(i);
     }
   }
+  const int perNode = StagnationPerNode * static_cast<int>(this->FreeNodes.size());
+  this->Stagnation = 2 * ((std::max(StagnationWindow, perNode) + 1) / 2);
   this->ContactModel = this->Options.ContactStiffness > 0.0;
   this->ContactModulus = this->Options.ContactStiffness * this->Options.PeakPressure *
                          MegapascalPerMmHg / this->Thickness;
@@ -476,11 +479,6 @@ bool Solver::Relax(double pressure,
   // checkpoints (oldest first).
   double best = std::numeric_limits<double>::infinity();
   double checkpoints[2] = { best, best };
-  const int window = 2 * ((std::max(StagnationWindow,
-                                    StagnationPerNode * static_cast<int>(this->FreeNodes.size())) +
-                           1) /
-                          2);
-  this->StagnationWindowUsed = window;
   this->Stagnated = false;
   for (int it = 0; it < this->Options.MaximumIterations; ++it)
   {
@@ -539,7 +537,7 @@ bool Solver::Relax(double pressure,
       return true;
     }
     best = std::min(best, residual);
-    if (it > 0 && it % (window / 2) == 0)
+    if (it > 0 && it % (this->Stagnation / 2) == 0)
     {
       if (!ramping && best > StagnationProgress * checkpoints[0])
       {
