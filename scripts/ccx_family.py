@@ -71,17 +71,17 @@ def solve(deck, folder, timeout, threads):
     """One ccx run; its row (status, pressure reached, increments, cutbacks, seconds)."""
     os.makedirs(folder, exist_ok=True)
     job = os.path.join(folder, "job.inp")
-    with open(deck) as source, open(job, "w") as target:
-        target.write(source.read())
+    shutil.copy(deck, job)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     started = time.perf_counter()
     try:
         run = subprocess.run(["ccx", "-i", "job"], cwd=folder, env=env, stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
         log, code = run.stdout, run.returncode
-    except subprocess.TimeoutExpired as expired:
-        log, code = (expired.stdout or b"").decode(errors="replace") if isinstance(
-            expired.stdout, bytes) else (expired.stdout or ""), None
+    except subprocess.TimeoutExpired as expired:  # its output comes as bytes even in text mode
+        output = expired.stdout or b""
+        log = output.decode(errors="replace") if isinstance(output, bytes) else output
+        code = None
     seconds = time.perf_counter() - started
     with open(os.path.join(folder, "ccx.log"), "w") as handle:
         handle.write(log)
