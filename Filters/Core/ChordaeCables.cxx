@@ -286,6 +286,88 @@ void AddCableForces(const std::vector<Cable>& cables,
   }
 }
 
+ChordalBranches FindChordalBranches(const std::vector<Cable>& cables,
+                                    const std::vector<char>& free,
+                                    const std::vector<char>& onLeaflet)
+{
+  const int n = static_cast<int>(free.size());
+  std::vector<std::vector<int>> at(static_cast<std::size_t>(n));
+  for (std::size_t c = 0; c < cables.size(); ++c)
+  {
+    for (int node : cables[c].Node)
+    {
+      if (free[node] && !onLeaflet[node])
+      {
+        at[node].push_back(static_cast<int>(c));
+      }
+    }
+  }
+  ChordalBranches branches;
+  branches.Start.push_back(0);
+  for (int i = 0; i < n; ++i)
+  {
+    if (!at[i].empty())
+    {
+      branches.Nodes.push_back(i);
+      branches.CableIndex.insert(branches.CableIndex.end(), at[i].begin(), at[i].end());
+      branches.Start.push_back(static_cast<int>(branches.CableIndex.size()));
+    }
+  }
+  return branches;
+}
+
+void EquilibrateChordalBranches(const ChordalBranches& branches,
+                                const std::vector<Cable>& cables,
+                                int passes,
+                                double maximumStep,
+                                std::vector<Point3>& x)
+{
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    for (std::size_t b = 0; b < branches.Nodes.size(); ++b)
+    {
+      const int node = branches.Nodes[b];
+      Point3 force = Point3::Zero();
+      Sym3 stiffness;
+      double scale = 0.0;
+      for (int k = branches.Start[b]; k < branches.Start[b + 1]; ++k)
+      {
+        const Cable& cable = cables[branches.CableIndex[k]];
+        const int other = cable.Node[0] == node ? cable.Node[1] : cable.Node[0];
+        const Point3 d = x[other] - x[node];
+        const double l = d.norm();
+        const double axial = cable.Stiffness / cable.Length;
+        scale = std::max(scale, axial);
+        if (!(l > cable.Length))
+        {
+          continue;
+        }
+        const Point3 axis = d / l;
+        const double tension = axial * (l - cable.Length);
+        force += tension * axis;
+        // The tangent of a taut cable: axial along it, T / l across.
+        stiffness.AddProjected(axial - tension / l, axis, false);
+        stiffness.AddIsotropic(tension / l);
+      }
+      if (force.squaredNorm() == 0.0)
+      {
+        continue; // every cable slack: any position nearby is an equilibrium
+      }
+      // A branch point held by one taut cable has no stiffness across it; a
+      // small isotropic share keeps the solve regular (the force lies along
+      // the taut cables, so the step does not depend on it).
+      stiffness.AddIsotropic(1e-9 * scale);
+      Point3 step = SolveSym(stiffness, force);
+      const double length = step.norm();
+      if (!(length <= maximumStep))
+      {
+        step *= std::isfinite(length) ? maximumStep / length : 0.0;
+      }
+      x[node] += step;
+    }
+  }
+}
+
 double CableTension(const Cable& cable, const std::vector<Point3>& x)
 {
   const double l = (x[cable.Node[1]] - x[cable.Node[0]]).norm();

@@ -69,6 +69,32 @@ void AddCableForces(const std::vector<Cable>& cables,
 /// Axial force (N) of a cable at @p x: 0 when slack.
 double CableTension(const Cable& cable, const std::vector<Point3>& x);
 
+/// The chordae's branch points: free nodes on cables alone (no leaflet
+/// element), and the cables that meet at each.
+struct ChordalBranches
+{
+  std::vector<int> Nodes;
+  std::vector<int> Start; ///< per branch point, its first entry in CableIndex
+  std::vector<int> CableIndex;
+};
+
+/// The branch points among @p free (per node: an unknown of the relaxation)
+/// that no leaflet element holds (@p onLeaflet per node).
+ChordalBranches FindChordalBranches(const std::vector<Cable>& cables,
+                                    const std::vector<char>& free,
+                                    const std::vector<char>& onLeaflet);
+
+/// Moves every branch point of @p branches to the equilibrium of its cables
+/// with the other ends held: @p passes Gauss–Seidel sweeps of one Newton step
+/// each, a step at most @p maximumStep long. A branch point has no mass of its
+/// own, so it follows the leaflet quasi-statically instead of ringing between
+/// its taut and slack cables.
+void EquilibrateChordalBranches(const ChordalBranches& branches,
+                                const std::vector<Cable>& cables,
+                                int passes,
+                                double maximumStep,
+                                std::vector<Point3>& x);
+
 /// Places every chain's inner nodes on the straight line between its ends, at
 /// their share of its rest length.
 void PlaceChainInteriors(const std::vector<Chain>& chains, std::vector<Point3>& x);

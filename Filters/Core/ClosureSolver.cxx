@@ -70,6 +70,11 @@ constexpr double PredictorLimit = 30.0;
 constexpr int StagnationWindow = 5000;
 constexpr int StagnationPerNode = 2;
 constexpr double StagnationProgress = 0.9;
+/// Gauss–Seidel sweeps that bring the chordae's branch points to the balance
+/// of their cables after every iteration (ChordaeCables.h). On the dilated
+/// sample's repairs, 2 sweeps leave some steps slower than none, 4 and 8 save
+/// the same iterations.
+constexpr int BranchSweeps = 4;
 /// Progress is reported every this many iterations.
 constexpr int ProgressInterval = 64;
 /// With threads, the element loops now and then run ProbeLength iterations
@@ -145,6 +150,8 @@ private:
   std::vector<Membrane> Membranes;
   std::vector<Hinge> Hinges;
   ChordaeCables Chordae;
+  ChordalBranches Branches; ///< the chordae's branch points: no unknowns of the relaxation
+  std::vector<char> Branch; ///< per node: a branch point
   LeafletContact Contact;
 
   std::vector<char> Held;     ///< per node: position prescribed
@@ -292,6 +299,24 @@ void Solver::Setup(std::vector<std::string>& warnings)
     {
       this->FreeNodes.push_back(i);
     }
+  }
+  std::vector<char> free(n, 0), onLeaflet(n, 0);
+  for (int i : this->FreeNodes)
+  {
+    free[i] = 1;
+  }
+  for (const Membrane& membrane : this->Membranes)
+  {
+    for (int node : membrane.Node)
+    {
+      onLeaflet[node] = 1;
+    }
+  }
+  this->Branches = FindChordalBranches(this->Chordae.Cables, free, onLeaflet);
+  this->Branch.assign(n, 0);
+  for (int node : this->Branches.Nodes)
+  {
+    this->Branch[node] = 1;
   }
   const int perNode = StagnationPerNode * static_cast<int>(this->FreeNodes.size());
   this->Stagnation = 2 * ((std::max(StagnationWindow, perNode) + 1) / 2);
@@ -472,6 +497,8 @@ bool Solver::Relax(double pressure,
   {
     this->Contact.BuildPairs(this->Membranes, this->X);
   }
+  EquilibrateChordalBranches(
+    this->Branches, this->Chordae.Cables, BranchSweeps, maximumStep, this->X);
   double massNorm = 0.0; // vᵀ M v of the last update
   double damping = 0.0;
   // The best residual so far, and its value at the last two half-window
@@ -556,6 +583,10 @@ bool Solver::Relax(double pressure,
     massNorm = 0.0;
     for (int i : this->FreeNodes)
     {
+      if (this->Branch[i])
+      {
+        continue; // placed below, at the balance of its cables
+      }
       Sym3 mass = this->Nodal.Bound[i];
       const double floor = MassFloor * (mass.m[0] + mass.m[1] + mass.m[2]) / 3.0 + 1e-300;
       mass.AddIsotropic(floor);
@@ -576,6 +607,8 @@ bool Solver::Relax(double pressure,
                   v.y() * (mass.m[3] * v.x() + mass.m[1] * v.y() + mass.m[5] * v.z()) +
                   v.z() * (mass.m[4] * v.x() + mass.m[5] * v.y() + mass.m[2] * v.z());
     }
+    EquilibrateChordalBranches(
+      this->Branches, this->Chordae.Cables, BranchSweeps, maximumStep, this->X);
   }
   iterations = this->Options.MaximumIterations;
   return false;

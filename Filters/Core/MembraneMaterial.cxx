@@ -62,6 +62,53 @@ inline void FungStress(const Law& law,
     scale * (std::max(law.A1, law.A2) + std::fabs(law.A3) + law.B) + law.C * grow * 2.0 * gs * gs;
 }
 
+/// A bound of the Fung law's tangent when the wrinkles take up the strain
+/// along @p w: the trace of the energy Hessian's Schur complement with respect
+/// to the relaxation direction m = (w0², w1², w0 w1) at the relaxed strain. The
+/// Hessian in (E11, E22, E12) is H = scale P + 2 C e^Q (P E)(P E)ᵀ; relaxing
+/// along m removes (H m)(H m)ᵀ / mᵀ H m from it (and the turning of w removes
+/// more), and the complement is positive semi-definite, so its trace bounds its
+/// norm.
+inline double WrinkledFungTangent(const Law& law,
+                                  double e11,
+                                  double e22,
+                                  double e12,
+                                  const double w[2],
+                                  double scale)
+{
+  const double raw =
+    law.A1 * e11 * e11 + law.A2 * e22 * e22 + 2.0 * law.A3 * e11 * e22 + 2.0 * law.B * e12 * e12;
+  // C e^Q (capped), from the stress's scale = C e^Q (1 + max(0, Q − Q0)).
+  const double exponential = scale / (1.0 + std::max(0.0, raw - MaximumExponent));
+  const double h[3] = { law.A1 * e11 + law.A3 * e22,
+                        law.A2 * e22 + law.A3 * e11,
+                        2.0 * law.B * e12 };
+  const double p[3][3] = { { law.A1, law.A3, 0.0 },
+                           { law.A3, law.A2, 0.0 },
+                           { 0.0, 0.0, 2.0 * law.B } };
+  double hessian[3][3];
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      hessian[i][j] = scale * p[i][j] + 2.0 * exponential * h[i] * h[j];
+    }
+  }
+  const double m[3] = { w[0] * w[0], w[1] * w[1], w[0] * w[1] };
+  double hm[3] = { 0.0, 0.0, 0.0 };
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      hm[i] += hessian[i][j] * m[j];
+    }
+  }
+  const double mhm = m[0] * hm[0] + m[1] * hm[1] + m[2] * hm[2];
+  const double trace = hessian[0][0] + hessian[1][1] + hessian[2][2];
+  const double removed = mhm > 0.0 ? (hm[0] * hm[0] + hm[1] * hm[1] + hm[2] * hm[2]) / mhm : 0.0;
+  return std::max(trace - removed, 0.0);
+}
+
 /// Yeoh incompressible membrane: S = 2 W'(I1) (I − C⁻¹ / det C); the tangent
 /// bound at C.
 inline void YeohStress(const Law& law,
@@ -294,6 +341,7 @@ void Respond(const Law& law,
       cache[0] = v[0];
       cache[1] = v[1];
       FungStress(law, relaxed[0], relaxed[1], relaxed[2], g, scale, r.TangentNorm);
+      r.TangentNorm = WrinkledFungTangent(law, relaxed[0], relaxed[1], relaxed[2], v, scale);
       // At the optimum G(E*) = γ u uᵀ, u ⊥ w; slack when γ ≤ 0.
       const double gamma = v[1] * v[1] * g[0] + v[0] * v[0] * g[1] - 2.0 * v[0] * v[1] * g[2];
       if (gamma > 0.0)

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The closure solver's element units on their own: the closest point of a triangle in each of
-// its Voronoi regions, the hinge's dihedral angle and fast atan2, a cable's tension, a
-// membrane's forces (in equilibrium; the follower pressure −p n A / 3 per corner; the uniaxial
-// Fung force of a stretched square), and contact pushing two close sheets apart.
+// its Voronoi regions, the hinge's dihedral angle and fast atan2, a cable's tension, a chordal
+// branch point brought to the balance of its cables, a membrane's forces (in equilibrium; the
+// follower pressure −p n A / 3 per corner; the uniaxial Fung force of a stretched square), and
+// contact pushing two close sheets apart.
 #include "TestHarness.h"
 
 #include "BendingHinges.h"
@@ -111,6 +112,45 @@ void TestCable()
   x = { Point3(0, 0, 0), Point3(4, 0, 0), Point3(9, 9, 9) };
   PlaceChainInteriors({ chain }, x);
   CHECK_NEAR((x[2] - Point3(1, 0, 0)).norm(), 0.0, 1e-15);
+}
+
+/// A branch point of the chordae (a Y: one chord from the papillary tip, two to
+/// the leaflet) goes to the balance of its cables; with every cable slack it
+/// stays; leaflet and held nodes are no branch points.
+void TestChordalBranches()
+{
+  // 0 the papillary tip (held), 1 the branch point, 2 and 3 leaflet nodes.
+  const std::vector<Cable> cables = { { { 0, 1 }, 10.0, 50.0, 0 },
+                                      { { 1, 2 }, 5.0, 20.0, 1 },
+                                      { { 3, 1 }, 5.0, 30.0, 2 } };
+  const std::vector<char> free = { 0, 1, 1, 1 }, onLeaflet = { 0, 0, 1, 1 };
+  const ChordalBranches branches = FindChordalBranches(cables, free, onLeaflet);
+  CHECK(branches.Nodes.size() == 1 && branches.Nodes[0] == 1);
+  CHECK(branches.Start.size() == 2 && branches.Start[1] - branches.Start[0] == 3);
+  std::vector<Point3> x = { Point3(0, 0, 0), Point3(1, 0, 9), Point3(-4, 0, 17), Point3(4, 1, 16) };
+  EquilibrateChordalBranches(branches, cables, 30, 0.5, x);
+  NodalForces forces;
+  forces.R.assign(4, Point3::Zero());
+  forces.Bound.assign(4, Sym3());
+  AddCableForces(cables, x, forces);
+  const double pull = CableTension(cables[0], x);
+  CHECK(pull > 0.0 && CableTension(cables[1], x) > 0.0 && CableTension(cables[2], x) > 0.0);
+  CHECK(forces.R[1].norm() < 1e-9 * pull); // balanced
+  CHECK_NEAR(x[0].norm(), 0.0, 0.0);       // the other ends stay
+  CHECK_NEAR((x[2] - Point3(-4, 0, 17)).norm(), 0.0, 0.0);
+  // Every cable slack: nothing moves the branch point.
+  std::vector<Point3> slack = {
+    Point3(0, 0, 0), Point3(0, 0, 5), Point3(0, 0, 8), Point3(1, 0, 8)
+  };
+  const Point3 before = slack[1];
+  EquilibrateChordalBranches(branches, cables, 4, 0.5, slack);
+  CHECK(slack[1] == before);
+  // One step is at most the largest step asked for.
+  std::vector<Point3> far = {
+    Point3(0, 0, 0), Point3(30, 0, 9), Point3(-4, 0, 17), Point3(4, 1, 16)
+  };
+  EquilibrateChordalBranches(branches, cables, 1, 0.5, far);
+  CHECK((far[1] - Point3(30, 0, 9)).norm() <= 0.5 + 1e-12);
 }
 
 /// One square of two membranes, 10 mm, fibres along x.
@@ -246,6 +286,7 @@ int main()
   TestClosestPoint();
   TestHingeAngle();
   TestCable();
+  TestChordalBranches();
   TestMembraneForces();
   TestContactForces();
   return mitraltest::Finish("TestClosureElements");

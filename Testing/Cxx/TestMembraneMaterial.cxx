@@ -2,7 +2,8 @@
 // The closure solver's membrane material on its own: the Fung and Yeoh stresses against their
 // closed forms, the tension field (a wrinkled membrane in pure tension along the wrinkles, its
 // direction the one of least energy; a slack one carrying nothing), the wrinkle penalty's
-// sign and the principal Cauchy stress of incompressible tissue.
+// sign, the wrinkled membrane's tangent bound against its finite-difference stiffness, and the
+// principal Cauchy stress of incompressible tissue.
 #include "TestHarness.h"
 
 #include "DeckOptions.h"
@@ -11,6 +12,7 @@
 #include "MembraneMaterial.h"
 
 #include <cmath>
+#include <cstdio>
 
 using mitral::closure::Law;
 using mitral::closure::MembraneResponse;
@@ -81,6 +83,52 @@ void TestFungTaut()
 
 /// Fung, wrinkled: stretched along the fibres and compressed across them. The stress is a pure
 /// tension (one principal value zero) and the wrinkle direction minimises Q(E + β w wᵀ).
+/// The wrinkled Fung membrane's tangent bound holds the stiffness the tension
+/// field really has (δ∇W · δx ≤ TangentNorm |δx|², x = (E11, E22, E12), by
+/// finite differences in many directions), and is a small part of the taut
+/// law's: the law's stiffness that lies along the wrinkles is taken up by them.
+void TestWrinkledTangentBound()
+{
+  const Law l = Fung();
+  // Stretched along the diagonal of the fibre frame, the fibres themselves
+  // short: wrinkled, with a large exponent (the strains near a stitch).
+  struct Case
+  {
+    double C11, C22, C12;
+  };
+  for (const Case& k : { Case{ 1.03, 1.17, 0.578 }, Case{ 1.21, 0.81, 0.05 } })
+  {
+    const MembraneResponse r = At(l, true, 0.0, k.C11, k.C22, k.C12);
+    CHECK(r.State == 1);
+    const double h = 1e-7;
+    double largest = 0.0;
+    for (int d = 0; d < 400; ++d)
+    {
+      const double a = mitral::Pi * d / 20.0, b = mitral::Pi * (d % 20) / 20.0;
+      // A direction on the unit sphere of x, as a change of C = I + 2 E.
+      const double dx[3] = { std::cos(a) * std::sin(b), std::sin(a) * std::sin(b), std::cos(b) };
+      const MembraneResponse up =
+        At(l, true, 0.0, k.C11 + 2.0 * h * dx[0], k.C22 + 2.0 * h * dx[1], k.C12 + 2.0 * h * dx[2]);
+      const MembraneResponse down =
+        At(l, true, 0.0, k.C11 - 2.0 * h * dx[0], k.C22 - 2.0 * h * dx[1], k.C12 - 2.0 * h * dx[2]);
+      // ∇W in x is (S11, S22, 2 S12).
+      const double curvature = ((up.S11 - down.S11) * dx[0] + (up.S22 - down.S22) * dx[1] +
+                                2.0 * (up.S12 - down.S12) * dx[2]) /
+                               (2.0 * h);
+      largest = std::max(largest, curvature);
+    }
+    CHECK(largest > 0.0);
+    CHECK(r.TangentNorm >= largest);
+    // The taut law at the same strain, for comparison.
+    const MembraneResponse taut = At(l, true, -1.0, k.C11, k.C22, k.C12);
+    CHECK(r.TangentNorm < 0.6 * taut.TangentNorm);
+    std::printf("wrinkled tangent bound %.4g, largest measured %.4g, taut law's bound %.4g\n",
+                r.TangentNorm,
+                largest,
+                taut.TangentNorm);
+  }
+}
+
 void TestFungWrinkled()
 {
   const Law l = Fung();
@@ -192,6 +240,7 @@ int main()
   TestLaws();
   TestFungTaut();
   TestFungWrinkled();
+  TestWrinkledTangentBound();
   TestSlack();
   TestYeohUniaxial();
   return mitraltest::Finish("TestMembraneMaterial");
