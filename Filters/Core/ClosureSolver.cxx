@@ -30,8 +30,9 @@ namespace
 using namespace closure;
 
 /// Fictitious mass = this × the stiffness bound (stability needs 1/4 at unit
-/// step if the bound were exact; the bounds are conservative: on the default
-/// valve model 0.25 still converges, 0.22 does not, and 0.3 keeps a margin).
+/// step if the bound were exact; with the earlier, looser membrane bounds 0.25
+/// still converged on the default valve model, 0.22 did not, and 0.3 kept a
+/// margin; the membranes' blocks now carry their own margin of 2).
 constexpr double MassFactor = 0.3;
 /// Isotropic mass floor, a fraction of the bound's mean diagonal (keeps every
 /// mass invertible).
@@ -389,7 +390,7 @@ void Solver::ThreadedElementForces(double pressure)
         {
           const int slot = ms.Slot[k];
           r += this->MembraneSlot.Force[slot];
-          bound.AddProjected(this->MembraneSlot.InPlane[slot], this->Normals[slot / 3], true);
+          bound.Add(this->MembraneSlot.Block[slot]);
           bound.AddIsotropic(this->MembraneSlot.Isotropic[slot]);
         }
         for (int k = hs.Start[i]; k < hs.Start[i + 1]; ++k)

@@ -42,7 +42,10 @@
  * branch) is one tension-only cable, T = E A (l − L) / L for l > L, else 0, l the distance of
  * its ends, L the chain's rest length, E A in series along it (MainChordae, or SubChordae for
  * CHORDAE_SUB). Its inner nodes are no unknowns (a slack chain of trusses is a mechanism):
- * they are reported on the straight line between its ends, at their share of L.
+ * they are reported on the straight line between its ends, at their share of L. Nor are the
+ * branch points where chains meet off the leaflet: after every iteration each goes to the
+ * balance of its cables, the other ends held (4 Gauss–Seidel sweeps of one Newton step); as
+ * masses they rang between taut and slack cables and held the residual up.
  *
  * Pressure: a follower load p on the ventricular face (the one the right-hand-rule normal of
  * the connectivity points out of), recomputed on the deformed geometry: every triangle adds
@@ -74,10 +77,18 @@
  * step solves R(x) = f_pressure + f_contact − f_internal = 0 on the free nodes by
  *   v ← κ v + M⁻¹ R(x) / (1 + c/2),   κ = (1 − c/2) / (1 + c/2),   x ← x + v
  * (central differences at unit pseudo-time step). M is a per-node 3 × 3 fictitious mass,
- * 0.3 × a Gershgorin bound of the current tangent stiffness, rebuilt every iteration (stable
- * while M ≥ K / 4); the membranes' material part is projected onto each element's plane (it
- * cannot resist motion along the normal), so the soft out-of-plane motion of a slack or
- * billowing leaflet is not slowed by its stiff in-plane response. Damping: c = 2 · ½ √λ,
+ * 0.3 × a bound of the current tangent stiffness, rebuilt every iteration (stable while
+ * M ≥ K / 4). The Fung membranes' material part is bounded corner by corner along the law's
+ * own tangent: the energy V W(x), x = (E11, E22, E12), has the stiffness V Gᵀ H G (G the
+ * strain's gradient, H the Hessian of W), and by Cauchy–Schwarz the blocks
+ * V (Σ_l g_l / g_k) G_kᵀ H G_k (g_k the corner's shape-gradient norm) bound it; they are
+ * doubled, for the stiffening within one iteration. For a wrinkled membrane H is the Schur
+ * complement that relaxing along the wrinkles leaves (its stiffness along the wrinkles is
+ * taken up by them). So a membrane stiff in one direction only (uniaxial tension, a sheared
+ * cell next to a stitch) is not heavy in the others, and the soft out-of-plane motion of a
+ * slack or billowing leaflet is not slowed by its stiff in-plane response. The Yeoh law, the
+ * geometric (stress) stiffness and the wrinkles' own stiffness keep Gershgorin bounds: a norm
+ * of the tangent in the element's plane, and the stress isotropically. Damping: c = 2 · ½ √λ,
  * λ = vᵀ K v / vᵀ M v the Rayleigh quotient of the last step (K v ≈ −ΔR; Underwood's
  * adaptive estimate of the lowest mode), and κ = 0 (velocities reset) when the power R · v is
  * negative (kinetic damping). A node moves at most h / 4 per iteration. From load step 3 each

@@ -126,9 +126,71 @@ std::vector<Membrane> BuildMembranes(const FEModel& m,
 
 namespace
 {
+/// The material part of a membrane's stiffness, majorised corner by corner: the
+/// energy V W(x) has the stiffness V Gᵀ H G, G = [G₀ G₁ G₂] the strain's
+/// gradient (x = (E11, E22, E12), δE11 = a_k f₀·δu_k, δE22 = b_k f₁·δu_k, δE12 =
+/// ½ (b_k f₀ + a_k f₁)·δu_k, a_k and b_k the corner's shape gradients along the
+/// fibre frame, g_k = |(a_k, b_k)|). By Cauchy–Schwarz, |Σ G_k u_k|²_H ≤ (Σ g_l)
+/// Σ |G_k u_k|²_H / g_k, so the blocks V (Σ g_l / g_k) G_kᵀ H G_k = Weight_k /
+/// g_k² G_kᵀ H G_k bound it from above. Unlike a norm of H times the gradients,
+/// they follow H's directions: a membrane wrinkled into uniaxial tension is
+/// stiff along its tension only.
+/// The blocks bound the stiffness where the membrane is; the relaxation's masses
+/// must also hold it one iteration on, where the Fung law has stiffened and a
+/// wrinkled membrane may have turned taut. Twice the blocks: with them alone the
+/// dilated sample's P2 resection with a ring stalls in its first load step.
+constexpr double BlockMargin = 2.0;
+
+inline void MaterialBlocks(const Membrane& mem,
+                           const MembraneResponse& r,
+                           const Point3& f0,
+                           const Point3& f1,
+                           Sym3 block[3])
+{
+  // Every row of G_k is a combination of f₀ and f₁, so G_kᵀ H G_k = [f₀ f₁] T_k
+  // [f₀ f₁]ᵀ with T_k = L_kᵀ H L_k, L_k = [[a, 0], [0, b], [b/2, a/2]].
+  const double a[3] = { -(mem.Inv[0] + mem.Inv[2]), mem.Inv[0], mem.Inv[2] };
+  const double b[3] = { -(mem.Inv[1] + mem.Inv[3]), mem.Inv[1], mem.Inv[3] };
+  const double* h = r.Hessian; // 00, 11, 22, 01, 02, 12
+  const double f00[6] = { f0.x() * f0.x(), f0.y() * f0.y(), f0.z() * f0.z(),
+                          f0.x() * f0.y(), f0.x() * f0.z(), f0.y() * f0.z() };
+  const double f11[6] = { f1.x() * f1.x(), f1.y() * f1.y(), f1.z() * f1.z(),
+                          f1.x() * f1.y(), f1.x() * f1.z(), f1.y() * f1.z() };
+  const double f01[6] = { 2.0 * f0.x() * f1.x(),
+                          2.0 * f0.y() * f1.y(),
+                          2.0 * f0.z() * f1.z(),
+                          f0.x() * f1.y() + f1.x() * f0.y(),
+                          f0.x() * f1.z() + f1.x() * f0.z(),
+                          f0.y() * f1.z() + f1.y() * f0.z() };
+  for (int k = 0; k < 3; ++k)
+  {
+    const double ak = a[k], bk = b[k], g2 = ak * ak + bk * bk;
+    if (!(g2 > 0.0))
+    {
+      block[k] = Sym3();
+      continue;
+    }
+    // H L_k, by columns (f₀'s and f₁'s coefficients).
+    const double c0[3] = { h[0] * ak + h[4] * 0.5 * bk,
+                           h[3] * ak + h[5] * 0.5 * bk,
+                           h[4] * ak + h[2] * 0.5 * bk };
+    const double c1[3] = { h[3] * bk + h[4] * 0.5 * ak,
+                           h[1] * bk + h[5] * 0.5 * ak,
+                           h[5] * bk + h[2] * 0.5 * ak };
+    const double factor = BlockMargin * mem.Weight[k] / g2;
+    const double t00 = factor * (ak * c0[0] + 0.5 * bk * c0[2]);
+    const double t11 = factor * (bk * c1[1] + 0.5 * ak * c1[2]);
+    const double t01 = factor * (ak * c1[0] + 0.5 * bk * c1[2]);
+    for (int j = 0; j < 6; ++j)
+    {
+      block[k].m[j] = t00 * f00[j] + t11 * f11[j] + t01 * f01[j];
+    }
+  }
+}
+
 /// One membrane's internal force and follower load on its corners at @p x, its
-/// current unit normal, and, when @p bounds, the factors of its corners'
-/// stiffness bounds: (I − n nᵀ) × inPlane[k] + I × isotropic[k].
+/// current unit normal, and, when @p bounds, its corners' stiffness bounds,
+/// block[k] + I × isotropic[k].
 inline void MembraneForce(Membrane& mem,
                           const Law& law,
                           bool fung,
@@ -137,7 +199,7 @@ inline void MembraneForce(Membrane& mem,
                           const std::vector<Point3>& x,
                           bool bounds,
                           Point3 force[3],
-                          double inPlane[3],
+                          Sym3 block[3],
                           double isotropic[3],
                           Point3& normal)
 {
@@ -161,17 +223,28 @@ inline void MembraneForce(Membrane& mem,
   normal = twiceArea > 0.0 ? Point3(area2 / twiceArea) : Point3::UnitZ();
   if (bounds)
   {
-    const double material = r.TangentNorm * (r.C11 + r.C22);
     // ‖S‖ (bounded by its absolute entries), and the follower load's p ×
     // perimeter / 6 (about 0.6 p √(2 A) for a fair triangle).
     const double geometric = std::fabs(r.S11) + std::fabs(r.S22) + 2.0 * std::fabs(r.S12);
     const double follower = 0.6 * pressure * std::sqrt(twiceArea);
-    // Wrinkled or slack: the law's tangent at the relaxed strain plus the
-    // wrinkles' own.
-    const double plane = material + r.CompressionNorm * (r.C11 + r.C22);
+    // The wrinkles' own stiffness (and, for the Yeoh law, the law's tangent
+    // norm): in the membrane's plane.
+    double plane = r.CompressionNorm * (r.C11 + r.C22);
     for (int k = 0; k < 3; ++k)
     {
-      inPlane[k] = mem.Weight[k] * plane;
+      block[k] = Sym3();
+    }
+    if (r.HasHessian)
+    {
+      MaterialBlocks(mem, r, f0, f1, block);
+    }
+    else
+    {
+      plane += r.TangentNorm * (r.C11 + r.C22);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      block[k].AddProjected(mem.Weight[k] * plane, normal, true);
       isotropic[k] = mem.Weight[k] * geometric + follower;
     }
   }
@@ -189,7 +262,8 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
 {
   const bool bounds = forces.Bounds;
   Point3 force[3];
-  double inPlane[3], isotropic[3];
+  Sym3 block[3];
+  double isotropic[3];
   for (std::size_t t = 0; t < membranes.size(); ++t)
   {
     Membrane& mem = membranes[t];
@@ -201,7 +275,7 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
                   x,
                   bounds,
                   force,
-                  inPlane,
+                  block,
                   isotropic,
                   normals[t]);
     for (int k = 0; k < 3; ++k)
@@ -213,7 +287,7 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
       for (int k = 0; k < 3; ++k)
       {
         Sym3& b = forces.Bound[mem.Node[k]];
-        b.AddProjected(inPlane[k], normals[t], true);
+        b.Add(block[k]);
         b.AddIsotropic(isotropic[k]);
       }
     }
@@ -242,7 +316,7 @@ void MembraneSlots(std::vector<Membrane>& membranes,
                   x,
                   true,
                   &slots.Force[3 * t],
-                  &slots.InPlane[3 * t],
+                  &slots.Block[3 * t],
                   &slots.Isotropic[3 * t],
                   normals[t]);
   }

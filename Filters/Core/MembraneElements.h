@@ -61,17 +61,17 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
                        std::vector<Point3>& normals);
 
 /// Per membrane corner (slot 3 t + k of membrane t): its force and stiffness
-/// bound factors, (I − n nᵀ) × InPlane + I × Isotropic, n the membrane's normal.
+/// bound, Block + I × Isotropic.
 struct MembraneSlotForces
 {
   std::vector<Point3> Force;
-  std::vector<double> InPlane;
+  std::vector<Sym3> Block;
   std::vector<double> Isotropic;
 
   void Resize(std::size_t membranes)
   {
     this->Force.assign(3 * membranes, Point3::Zero());
-    this->InPlane.assign(3 * membranes, 0.0);
+    this->Block.assign(3 * membranes, Sym3());
     this->Isotropic.assign(3 * membranes, 0.0);
   }
 };

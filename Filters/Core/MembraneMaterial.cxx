@@ -62,19 +62,20 @@ inline void FungStress(const Law& law,
     scale * (std::max(law.A1, law.A2) + std::fabs(law.A3) + law.B) + law.C * grow * 2.0 * gs * gs;
 }
 
-/// A bound of the Fung law's tangent when the wrinkles take up the strain
-/// along @p w: the trace of the energy Hessian's Schur complement with respect
-/// to the relaxation direction m = (w0², w1², w0 w1) at the relaxed strain. The
-/// Hessian in (E11, E22, E12) is H = scale P + 2 C e^Q (P E)(P E)ᵀ; relaxing
-/// along m removes (H m)(H m)ᵀ / mᵀ H m from it (and the turning of w removes
-/// more), and the complement is positive semi-definite, so its trace bounds its
-/// norm.
-inline double WrinkledFungTangent(const Law& law,
-                                  double e11,
-                                  double e22,
-                                  double e12,
-                                  const double w[2],
-                                  double scale)
+/// The Fung law's energy Hessian in x = (E11, E22, E12) at E, whose stress
+/// scale is @p scale: H = scale P + 2 C e^Q (P x)(P x)ᵀ, P = [[A1, A3, 0], [A3,
+/// A2, 0], [0, 0, 2 B]] (beyond the exponent cap Q0, C e^Q0 in the second term).
+/// With @p w, a wrinkled membrane's: relaxing the strain along m = (w0², w1², w0
+/// w1) removes (H m)(H m)ᵀ / mᵀ H m, the Schur complement, positive
+/// semi-definite (the turning of w would remove more, so it bounds the relaxed
+/// membrane's tangent). Returns its trace, a bound of its norm.
+inline double FungHessian(const Law& law,
+                          double e11,
+                          double e22,
+                          double e12,
+                          const double* w,
+                          double scale,
+                          double out[6])
 {
   const double raw =
     law.A1 * e11 * e11 + law.A2 * e22 * e22 + 2.0 * law.A3 * e11 * e22 + 2.0 * law.B * e12 * e12;
@@ -94,19 +95,36 @@ inline double WrinkledFungTangent(const Law& law,
       hessian[i][j] = scale * p[i][j] + 2.0 * exponential * h[i] * h[j];
     }
   }
-  const double m[3] = { w[0] * w[0], w[1] * w[1], w[0] * w[1] };
-  double hm[3] = { 0.0, 0.0, 0.0 };
-  for (int i = 0; i < 3; ++i)
+  if (w)
   {
-    for (int j = 0; j < 3; ++j)
+    const double m[3] = { w[0] * w[0], w[1] * w[1], w[0] * w[1] };
+    double hm[3] = { 0.0, 0.0, 0.0 };
+    for (int i = 0; i < 3; ++i)
     {
-      hm[i] += hessian[i][j] * m[j];
+      for (int j = 0; j < 3; ++j)
+      {
+        hm[i] += hessian[i][j] * m[j];
+      }
+    }
+    const double mhm = m[0] * hm[0] + m[1] * hm[1] + m[2] * hm[2];
+    if (mhm > 0.0)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          hessian[i][j] -= hm[i] * hm[j] / mhm;
+        }
+      }
     }
   }
-  const double mhm = m[0] * hm[0] + m[1] * hm[1] + m[2] * hm[2];
-  const double trace = hessian[0][0] + hessian[1][1] + hessian[2][2];
-  const double removed = mhm > 0.0 ? (hm[0] * hm[0] + hm[1] * hm[1] + hm[2] * hm[2]) / mhm : 0.0;
-  return std::max(trace - removed, 0.0);
+  out[0] = hessian[0][0];
+  out[1] = hessian[1][1];
+  out[2] = hessian[2][2];
+  out[3] = hessian[0][1];
+  out[4] = hessian[0][2];
+  out[5] = hessian[1][2];
+  return std::max(out[0] + out[1] + out[2], 0.0);
 }
 
 /// Yeoh incompressible membrane: S = 2 W'(I1) (I − C⁻¹ / det C); the tangent
@@ -295,6 +313,7 @@ void Respond(const Law& law,
   r.E12 = 0.5 * c12;
   r.State = 0;
   r.CompressionNorm = 0.0;
+  r.HasHessian = fung;
   double lo = 0.0, hi = 0.0, v[2] = { 1.0, 0.0 };
   double relaxed[3] = { 0.0, 0.0, 0.0 }; // E* of a wrinkled Fung membrane
   if (fung)
@@ -307,6 +326,8 @@ void Respond(const Law& law,
     {
       // Taut (G positive semi-definite) or no tension field: the law.
       FungStress(law, r.E11, r.E22, r.E12, g, scale, r.TangentNorm);
+      r.HasHessian = true;
+      FungHessian(law, r.E11, r.E22, r.E12, nullptr, scale, r.Hessian);
       r.S11 = scale * g[0];
       r.S22 = scale * g[1];
       r.S12 = scale * g[2];
@@ -341,7 +362,7 @@ void Respond(const Law& law,
       cache[0] = v[0];
       cache[1] = v[1];
       FungStress(law, relaxed[0], relaxed[1], relaxed[2], g, scale, r.TangentNorm);
-      r.TangentNorm = WrinkledFungTangent(law, relaxed[0], relaxed[1], relaxed[2], v, scale);
+      r.TangentNorm = FungHessian(law, relaxed[0], relaxed[1], relaxed[2], v, scale, r.Hessian);
       // At the optimum G(E*) = γ u uᵀ, u ⊥ w; slack when γ ≤ 0.
       const double gamma = v[1] * v[1] * g[0] + v[0] * v[0] * g[1] - 2.0 * v[0] * v[1] * g[2];
       if (gamma > 0.0)
@@ -355,6 +376,7 @@ void Respond(const Law& law,
     if (r.State == 2)
     {
       FungStress(law, 0.0, 0.0, 0.0, g, scale, r.TangentNorm);
+      FungHessian(law, 0.0, 0.0, 0.0, nullptr, scale, r.Hessian);
     }
     const double natural = 1.0 + 2.0 * (v[0] * v[0] * relaxed[0] + v[1] * v[1] * relaxed[1] +
                                         2.0 * v[0] * v[1] * relaxed[2]);

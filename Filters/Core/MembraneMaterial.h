@@ -49,6 +49,11 @@ struct MembraneResponse
   double CompressionNorm; ///< of the wrinkled membrane's residual compression
                           ///< stiffness
   int State;              ///< 0 taut, 1 wrinkled (uniaxial tension), 2 slack
+  /// The Fung law's tangent as a matrix: the Hessian of W in x = (E11, E22,
+  /// E12) at the (relaxed) strain, less what the wrinkles take up (symmetric:
+  /// 00, 11, 22, 01, 02, 12); HasHessian false for the Yeoh law.
+  double Hessian[6];
+  bool HasHessian;
 };
 
 /// The membrane's stress at the right Cauchy–Green tensor (c11, c22, c12) of

@@ -26,6 +26,13 @@ struct Sym3
     this->m[1] += s;
     this->m[2] += s;
   }
+  void Add(const Sym3& other)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      this->m[k] += other.m[k];
+    }
+  }
   /// Adds s (I − n nᵀ) (n unit) when @p inPlane, s n nᵀ otherwise.
   void AddProjected(double s, const Point3& n, bool inPlane)
   {

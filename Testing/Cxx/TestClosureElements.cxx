@@ -14,6 +14,7 @@
 #include "MembraneElements.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using mitral::Point3;
@@ -166,6 +167,87 @@ mitral::FEModel Square()
   return m;
 }
 
+/// The membranes' stiffness bounds (the relaxation's masses) hold the square's
+/// stiffness, by finite differences of its forces, taut and wrinkled: uᵀ K u ≤
+/// Σ u_kᵀ B_k u_k for random motions u of its corners, with the margin the
+/// blocks carry (the material blocks alone already bound it).
+void TestMembraneBounds()
+{
+  const mitral::FEModel m = Square();
+  const mitral::DeckOptions deck;
+  std::vector<double> area(4, 0.0);
+  int collapsed = 0;
+  std::vector<std::string> warnings;
+  std::vector<Membrane> membranes = BuildMembranes(
+    m, std::vector<char>(4, 0), m.Nodes, deck.LeafletThickness, area, collapsed, warnings);
+  const std::vector<Law> laws = { MembraneLaw(deck.AnteriorFung, deck.FungShearFraction, true) };
+  std::mt19937 random(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  // Taut: stretched 6 % along the fibres and 4 % across. Wrinkled: stretched 12 % along the
+  // diagonal, shortened across it.
+  const std::vector<std::vector<Point3>> shapes = {
+    { Point3(0, 0, 0), Point3(10.6, 0, 0), Point3(10.6, 10.4, 0), Point3(0, 10.4, 0) },
+    { Point3(0, 0, 0), Point3(10.4, 0.8, 0.3), Point3(11.2, 11.2, 0), Point3(0.8, 10.4, -0.3) }
+  };
+  for (const std::vector<Point3>& shape : shapes)
+  {
+    std::vector<Membrane> mem = membranes;
+    auto forcesAt = [&](const std::vector<Point3>& x, bool bounds)
+    {
+      NodalForces f;
+      f.R.assign(4, Point3::Zero());
+      f.Bound.assign(4, Sym3());
+      f.Bounds = bounds;
+      std::vector<Point3> normals(2, Point3::Zero());
+      AddMembraneForces(mem, laws, true, 0.05, 0.0, x, f, normals);
+      return f;
+    };
+    const NodalForces at = forcesAt(shape, true);
+    // K by central differences, column by column.
+    const double step = 1e-6;
+    double k[12][12];
+    for (int c = 0; c < 12; ++c)
+    {
+      std::vector<Point3> up = shape, down = shape;
+      up[c / 3][c % 3] += step;
+      down[c / 3][c % 3] -= step;
+      const NodalForces fu = forcesAt(up, false), fd = forcesAt(down, false);
+      for (int r = 0; r < 12; ++r)
+      {
+        k[r][c] = -(fu.R[r / 3][r % 3] - fd.R[r / 3][r % 3]) / (2.0 * step);
+      }
+    }
+    double worst = 0.0;
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+      double u[12];
+      for (double& value : u)
+      {
+        value = normal(random);
+      }
+      double stiffness = 0.0, bound = 0.0;
+      for (int r = 0; r < 12; ++r)
+      {
+        for (int c = 0; c < 12; ++c)
+        {
+          stiffness += u[r] * 0.5 * (k[r][c] + k[c][r]) * u[c];
+        }
+      }
+      for (int node = 0; node < 4; ++node)
+      {
+        const double* v = &u[3 * node];
+        const double* b = at.Bound[node].m;
+        bound += b[0] * v[0] * v[0] + b[1] * v[1] * v[1] + b[2] * v[2] * v[2] +
+                 2.0 * (b[3] * v[0] * v[1] + b[4] * v[0] * v[2] + b[5] * v[1] * v[2]);
+      }
+      worst = std::max(worst, stiffness / bound);
+    }
+    CHECK(worst > 0.05); // not vacuous
+    CHECK(worst <= 0.5); // the blocks' margin of 2 kept
+    std::printf("membrane bounds: largest uᵀKu / uᵀBu %.3f\n", worst);
+  }
+}
+
 void TestMembraneForces()
 {
   const mitral::FEModel m = Square();
@@ -288,6 +370,7 @@ int main()
   TestCable();
   TestChordalBranches();
   TestMembraneForces();
+  TestMembraneBounds();
   TestContactForces();
   return mitraltest::Finish("TestClosureElements");
 }
