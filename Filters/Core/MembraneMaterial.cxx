@@ -81,49 +81,33 @@ inline double FungHessian(const Law& law,
     law.A1 * e11 * e11 + law.A2 * e22 * e22 + 2.0 * law.A3 * e11 * e22 + 2.0 * law.B * e12 * e12;
   // C e^Q (capped), from the stress's scale = C e^Q (1 + max(0, Q − Q0)).
   const double exponential = scale / (1.0 + std::max(0.0, raw - MaximumExponent));
-  const double h[3] = { law.A1 * e11 + law.A3 * e22,
-                        law.A2 * e22 + law.A3 * e11,
-                        2.0 * law.B * e12 };
-  const double p[3][3] = { { law.A1, law.A3, 0.0 },
-                           { law.A3, law.A2, 0.0 },
-                           { 0.0, 0.0, 2.0 * law.B } };
-  double hessian[3][3];
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      hessian[i][j] = scale * p[i][j] + 2.0 * exponential * h[i] * h[j];
-    }
-  }
+  const double h0 = law.A1 * e11 + law.A3 * e22, h1 = law.A2 * e22 + law.A3 * e11,
+               h2 = 2.0 * law.B * e12, twice = 2.0 * exponential;
+  // Symmetric storage: 00, 11, 22, 01, 02, 12.
+  out[0] = scale * law.A1 + twice * h0 * h0;
+  out[1] = scale * law.A2 + twice * h1 * h1;
+  out[2] = scale * 2.0 * law.B + twice * h2 * h2;
+  out[3] = scale * law.A3 + twice * h0 * h1;
+  out[4] = twice * h0 * h2;
+  out[5] = twice * h1 * h2;
   if (w)
   {
-    const double m[3] = { w[0] * w[0], w[1] * w[1], w[0] * w[1] };
-    double hm[3] = { 0.0, 0.0, 0.0 };
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = 0; j < 3; ++j)
-      {
-        hm[i] += hessian[i][j] * m[j];
-      }
-    }
-    const double mhm = m[0] * hm[0] + m[1] * hm[1] + m[2] * hm[2];
+    const double m0 = w[0] * w[0], m1 = w[1] * w[1], m2 = w[0] * w[1];
+    const double hm[3] = { out[0] * m0 + out[3] * m1 + out[4] * m2,
+                           out[3] * m0 + out[1] * m1 + out[5] * m2,
+                           out[4] * m0 + out[5] * m1 + out[2] * m2 };
+    const double mhm = m0 * hm[0] + m1 * hm[1] + m2 * hm[2];
     if (mhm > 0.0)
     {
-      for (int i = 0; i < 3; ++i)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          hessian[i][j] -= hm[i] * hm[j] / mhm;
-        }
-      }
+      const double inverse = 1.0 / mhm;
+      out[0] -= hm[0] * hm[0] * inverse;
+      out[1] -= hm[1] * hm[1] * inverse;
+      out[2] -= hm[2] * hm[2] * inverse;
+      out[3] -= hm[0] * hm[1] * inverse;
+      out[4] -= hm[0] * hm[2] * inverse;
+      out[5] -= hm[1] * hm[2] * inverse;
     }
   }
-  out[0] = hessian[0][0];
-  out[1] = hessian[1][1];
-  out[2] = hessian[2][2];
-  out[3] = hessian[0][1];
-  out[4] = hessian[0][2];
-  out[5] = hessian[1][2];
   return std::max(out[0] + out[1] + out[2], 0.0);
 }
 
