@@ -287,16 +287,16 @@ void AddCableForces(const std::vector<Cable>& cables,
 }
 
 ChordalBranches FindChordalBranches(const std::vector<Cable>& cables,
-                                    const std::vector<char>& free,
+                                    const std::vector<char>& unknown,
                                     const std::vector<char>& onLeaflet)
 {
-  const int n = static_cast<int>(free.size());
+  const int n = static_cast<int>(unknown.size());
   std::vector<std::vector<int>> at(static_cast<std::size_t>(n));
   for (std::size_t c = 0; c < cables.size(); ++c)
   {
     for (int node : cables[c].Node)
     {
-      if (free[node] && !onLeaflet[node])
+      if (unknown[node] && !onLeaflet[node])
       {
         at[node].push_back(static_cast<int>(c));
       }

@@ -69,7 +69,7 @@ void AddCableForces(const std::vector<Cable>& cables,
 /// Axial force (N) of a cable at @p x: 0 when slack.
 double CableTension(const Cable& cable, const std::vector<Point3>& x);
 
-/// The chordae's branch points: free nodes on cables alone (no leaflet
+/// The chordae's branch points: unknown nodes on cables alone (no leaflet
 /// element), and the cables that meet at each.
 struct ChordalBranches
 {
@@ -78,10 +78,10 @@ struct ChordalBranches
   std::vector<int> CableIndex;
 };
 
-/// The branch points among @p free (per node: an unknown of the relaxation)
-/// that no leaflet element holds (@p onLeaflet per node).
+/// The branch points among the @p unknown nodes (per node: an unknown of the
+/// relaxation) that no leaflet element holds (@p onLeaflet per node).
 ChordalBranches FindChordalBranches(const std::vector<Cable>& cables,
-                                    const std::vector<char>& free,
+                                    const std::vector<char>& unknown,
                                     const std::vector<char>& onLeaflet);
 
 /// Moves every branch point of @p branches to the equilibrium of its cables

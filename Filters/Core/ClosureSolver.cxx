@@ -72,9 +72,9 @@ constexpr int StagnationWindow = 5000;
 constexpr int StagnationPerNode = 2;
 constexpr double StagnationProgress = 0.9;
 /// Gauss–Seidel sweeps that bring the chordae's branch points to the balance
-/// of their cables after every iteration (ChordaeCables.h). On the dilated
-/// sample's repairs, 2 sweeps leave some steps slower than none, 4 and 8 save
-/// the same iterations.
+/// of their cables after every iteration (ChordaeCables.h). On the normal
+/// sample's repairs, with 1 sweep the 24 mm ring stalls in its first load step;
+/// 2, 4 and 8 need about the same iterations.
 constexpr int BranchSweeps = 4;
 /// Progress is reported every this many iterations.
 constexpr int ProgressInterval = 64;
@@ -301,10 +301,10 @@ void Solver::Setup(std::vector<std::string>& warnings)
       this->FreeNodes.push_back(i);
     }
   }
-  std::vector<char> free(n, 0), onLeaflet(n, 0);
+  std::vector<char> unknown(n, 0), onLeaflet(n, 0);
   for (int i : this->FreeNodes)
   {
-    free[i] = 1;
+    unknown[i] = 1;
   }
   for (const Membrane& membrane : this->Membranes)
   {
@@ -313,7 +313,7 @@ void Solver::Setup(std::vector<std::string>& warnings)
       onLeaflet[node] = 1;
     }
   }
-  this->Branches = FindChordalBranches(this->Chordae.Cables, free, onLeaflet);
+  this->Branches = FindChordalBranches(this->Chordae.Cables, unknown, onLeaflet);
   this->Branch.assign(n, 0);
   for (int node : this->Branches.Nodes)
   {

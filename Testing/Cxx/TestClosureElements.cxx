@@ -124,8 +124,8 @@ void TestChordalBranches()
   const std::vector<Cable> cables = { { { 0, 1 }, 10.0, 50.0, 0 },
                                       { { 1, 2 }, 5.0, 20.0, 1 },
                                       { { 3, 1 }, 5.0, 30.0, 2 } };
-  const std::vector<char> free = { 0, 1, 1, 1 }, onLeaflet = { 0, 0, 1, 1 };
-  const ChordalBranches branches = FindChordalBranches(cables, free, onLeaflet);
+  const std::vector<char> unknown = { 0, 1, 1, 1 }, onLeaflet = { 0, 0, 1, 1 };
+  const ChordalBranches branches = FindChordalBranches(cables, unknown, onLeaflet);
   CHECK(branches.Nodes.size() == 1 && branches.Nodes[0] == 1);
   CHECK(branches.Start.size() == 2 && branches.Start[1] - branches.Start[0] == 3);
   std::vector<Point3> x = { Point3(0, 0, 0), Point3(1, 0, 9), Point3(-4, 0, 17), Point3(4, 1, 16) };
