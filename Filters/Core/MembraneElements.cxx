@@ -230,16 +230,16 @@ inline void MembraneForce(Membrane& mem,
     // The wrinkles' own stiffness (and, for the Yeoh law, the law's tangent
     // norm): in the membrane's plane.
     double plane = r.CompressionNorm * (r.C11 + r.C22);
-    for (int k = 0; k < 3; ++k)
-    {
-      block[k] = Sym3();
-    }
     if (r.HasHessian)
     {
-      MaterialBlocks(mem, r, f0, f1, block);
+      MaterialBlocks(mem, r, f0, f1, block); // sets every block
     }
     else
     {
+      for (int k = 0; k < 3; ++k)
+      {
+        block[k] = Sym3();
+      }
       plane += r.TangentNorm * (r.C11 + r.C22);
     }
     for (int k = 0; k < 3; ++k)

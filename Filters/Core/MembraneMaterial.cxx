@@ -40,14 +40,16 @@ inline void Eigen2(double a, double b, double d, bool low, double& lo, double& h
   }
 }
 
-/// Fung law: S = C e^Q G(E), G linear; the tangent bound at E.
+/// Fung law: S = C e^Q G(E), G linear; the tangent bound at E, and C e^Q
+/// (capped) for the Hessian.
 inline void FungStress(const Law& law,
                        double e11,
                        double e22,
                        double e12,
                        double g[3],
                        double& scale,
-                       double& tangent)
+                       double& tangent,
+                       double& exponential)
 {
   g[0] = law.A1 * e11 + law.A3 * e22;
   g[1] = law.A2 * e22 + law.A3 * e11;
@@ -60,29 +62,25 @@ inline void FungStress(const Law& law,
   const double gs = std::fabs(g[0]) + std::fabs(g[1]) + 2.0 * std::fabs(g[2]);
   tangent =
     scale * (std::max(law.A1, law.A2) + std::fabs(law.A3) + law.B) + law.C * grow * 2.0 * gs * gs;
+  exponential = scale / (1.0 + std::max(0.0, raw - MaximumExponent));
 }
 
-/// The Fung law's energy Hessian in x = (E11, E22, E12) at E, whose stress
-/// scale is @p scale: H = scale P + 2 C e^Q (P x)(P x)ᵀ, P = [[A1, A3, 0], [A3,
-/// A2, 0], [0, 0, 2 B]] (beyond the exponent cap Q0, C e^Q0 in the second term).
-/// With @p w, a wrinkled membrane's: relaxing the strain along m = (w0², w1², w0
-/// w1) removes (H m)(H m)ᵀ / mᵀ H m, the Schur complement, positive
-/// semi-definite (the turning of w would remove more, so it bounds the relaxed
-/// membrane's tangent). Returns its trace, a bound of its norm.
+/// The Fung law's energy Hessian in x = (E11, E22, E12) from FungStress's G,
+/// scale and C e^Q: H = scale P + 2 C e^Q (P x)(P x)ᵀ, P = [[A1, A3, 0], [A3,
+/// A2, 0], [0, 0, 2 B]], P x = (G11, G22, 2 G12) (beyond the exponent cap Q0,
+/// C e^Q0 in the second term). With @p w, a wrinkled membrane's: relaxing the
+/// strain along m = (w0², w1², w0 w1) removes (H m)(H m)ᵀ / mᵀ H m, the Schur
+/// complement, positive semi-definite (the turning of w would remove more, so it
+/// bounds the relaxed membrane's tangent). Returns its trace, a bound of its
+/// norm.
 inline double FungHessian(const Law& law,
-                          double e11,
-                          double e22,
-                          double e12,
-                          const double* w,
+                          const double g[3],
                           double scale,
+                          double exponential,
+                          const double* w,
                           double out[6])
 {
-  const double raw =
-    law.A1 * e11 * e11 + law.A2 * e22 * e22 + 2.0 * law.A3 * e11 * e22 + 2.0 * law.B * e12 * e12;
-  // C e^Q (capped), from the stress's scale = C e^Q (1 + max(0, Q − Q0)).
-  const double exponential = scale / (1.0 + std::max(0.0, raw - MaximumExponent));
-  const double h0 = law.A1 * e11 + law.A3 * e22, h1 = law.A2 * e22 + law.A3 * e11,
-               h2 = 2.0 * law.B * e12, twice = 2.0 * exponential;
+  const double h0 = g[0], h1 = g[1], h2 = 2.0 * g[2], twice = 2.0 * exponential;
   // Symmetric storage: 00, 11, 22, 01, 02, 12.
   out[0] = scale * law.A1 + twice * h0 * h0;
   out[1] = scale * law.A2 + twice * h1 * h1;
@@ -305,13 +303,12 @@ void Respond(const Law& law,
     double g[3] = { law.A1 * r.E11 + law.A3 * r.E22,
                     law.A2 * r.E22 + law.A3 * r.E11,
                     law.B * r.E12 };
-    double scale = 0.0;
+    double scale = 0.0, exponential = 0.0;
     if (wrinkle < 0.0 || (g[0] + g[1] >= 0.0 && g[0] * g[1] >= g[2] * g[2]))
     {
       // Taut (G positive semi-definite) or no tension field: the law.
-      FungStress(law, r.E11, r.E22, r.E12, g, scale, r.TangentNorm);
-      r.HasHessian = true;
-      FungHessian(law, r.E11, r.E22, r.E12, nullptr, scale, r.Hessian);
+      FungStress(law, r.E11, r.E22, r.E12, g, scale, r.TangentNorm, exponential);
+      FungHessian(law, g, scale, exponential, nullptr, r.Hessian);
       r.S11 = scale * g[0];
       r.S22 = scale * g[1];
       r.S12 = scale * g[2];
@@ -345,8 +342,8 @@ void Respond(const Law& law,
     {
       cache[0] = v[0];
       cache[1] = v[1];
-      FungStress(law, relaxed[0], relaxed[1], relaxed[2], g, scale, r.TangentNorm);
-      r.TangentNorm = FungHessian(law, relaxed[0], relaxed[1], relaxed[2], v, scale, r.Hessian);
+      FungStress(law, relaxed[0], relaxed[1], relaxed[2], g, scale, r.TangentNorm, exponential);
+      r.TangentNorm = FungHessian(law, g, scale, exponential, v, r.Hessian);
       // At the optimum G(E*) = γ u uᵀ, u ⊥ w; slack when γ ≤ 0.
       const double gamma = v[1] * v[1] * g[0] + v[0] * v[0] * g[1] - 2.0 * v[0] * v[1] * g[2];
       if (gamma > 0.0)
@@ -359,8 +356,8 @@ void Respond(const Law& law,
     }
     if (r.State == 2)
     {
-      FungStress(law, 0.0, 0.0, 0.0, g, scale, r.TangentNorm);
-      FungHessian(law, 0.0, 0.0, 0.0, nullptr, scale, r.Hessian);
+      FungStress(law, 0.0, 0.0, 0.0, g, scale, r.TangentNorm, exponential);
+      FungHessian(law, g, scale, exponential, nullptr, r.Hessian);
     }
     const double natural = 1.0 + 2.0 * (v[0] * v[0] * relaxed[0] + v[1] * v[1] * relaxed[1] +
                                         2.0 * v[0] * v[1] * relaxed[2]);

@@ -22,6 +22,17 @@ using namespace mitral::closure;
 
 namespace
 {
+/// Residual forces and stiffness bounds of @p nodes nodes, all zero; @p bounds
+/// asks the element loops for the bounds too.
+NodalForces ZeroForces(std::size_t nodes, bool bounds = false)
+{
+  NodalForces forces;
+  forces.R.assign(nodes, Point3::Zero());
+  forces.Bound.assign(nodes, Sym3());
+  forces.Bounds = bounds;
+  return forces;
+}
+
 void TestClosestPoint()
 {
   const Point3 a(0, 0, 0), b(4, 0, 0), c(0, 3, 0);
@@ -96,9 +107,7 @@ void TestCable()
   Cable cable{ { 0, 1 }, 10.0, 2.0, 0 };
   std::vector<Point3> x = { Point3(0, 0, 0), Point3(0, 0, 11) };
   CHECK_NEAR(CableTension(cable, x), 2.0 * 1.0 / 10.0, 1e-15);
-  NodalForces forces;
-  forces.R.assign(2, Point3::Zero());
-  forces.Bound.assign(2, Sym3());
+  NodalForces forces = ZeroForces(2);
   AddCableForces({ cable }, x, forces);
   CHECK_NEAR(forces.R[0].z(), 0.2, 1e-15); // pulls the ends together
   CHECK_NEAR(forces.R[1].z(), -0.2, 1e-15);
@@ -130,9 +139,7 @@ void TestChordalBranches()
   CHECK(branches.Start.size() == 2 && branches.Start[1] - branches.Start[0] == 3);
   std::vector<Point3> x = { Point3(0, 0, 0), Point3(1, 0, 9), Point3(-4, 0, 17), Point3(4, 1, 16) };
   EquilibrateChordalBranches(branches, cables, 30, 0.5, x);
-  NodalForces forces;
-  forces.R.assign(4, Point3::Zero());
-  forces.Bound.assign(4, Sym3());
+  NodalForces forces = ZeroForces(4);
   AddCableForces(cables, x, forces);
   const double pull = CableTension(cables[0], x);
   CHECK(pull > 0.0 && CableTension(cables[1], x) > 0.0 && CableTension(cables[2], x) > 0.0);
@@ -194,10 +201,7 @@ void TestMembraneBounds()
     std::vector<Membrane> mem = membranes;
     auto forcesAt = [&](const std::vector<Point3>& x, bool bounds)
     {
-      NodalForces f;
-      f.R.assign(4, Point3::Zero());
-      f.Bound.assign(4, Sym3());
-      f.Bounds = bounds;
+      NodalForces f = ZeroForces(4, bounds);
       std::vector<Point3> normals(2, Point3::Zero());
       AddMembraneForces(mem, laws, true, 0.05, 0.0, x, f, normals);
       return f;
@@ -266,10 +270,7 @@ void TestMembraneForces()
   // the stretched edge h · 10 mm · F11 S11 (F11 = 1.05).
   std::vector<Point3> x = m.Nodes;
   x[1].x() = x[2].x() = 10.5;
-  NodalForces forces;
-  forces.R.assign(4, Point3::Zero());
-  forces.Bound.assign(4, Sym3());
-  forces.Bounds = true;
+  NodalForces forces = ZeroForces(4, true);
   std::vector<Point3> normals(2, Point3::Zero());
   AddMembraneForces(membranes, laws, true, 0.05, 0.0, x, forces, normals);
   const Law& l = laws[0];
@@ -341,9 +342,7 @@ void TestContactForces()
   contact.SetupExclusion(apart);
   contact.BuildPairs(membranes, m.Nodes);
   CHECK(contact.HasPairs());
-  NodalForces forces;
-  forces.R.assign(8, Point3::Zero());
-  forces.Bound.assign(8, Sym3());
+  NodalForces forces = ZeroForces(8);
   std::vector<Point3> normals(4, Point3(0, 0, 1));
   std::vector<Point3> reported(8, Point3::Zero());
   contact.AddForces(membranes, normals, area, m.Nodes, forces, &reported);
