@@ -25,7 +25,7 @@ add_library(MitralKitCore STATIC
   AnnuloplastyRing.cxx
   ModelPacking.cxx
   ValveMeasures.cxx
-  ClosureMeasures.cxx
+  AnnulusHeight.cxx ClosureMeasures.cxx
   ClosureSolver.cxx
   MembraneMaterial.cxx MembraneElements.cxx BendingHinges.cxx ChordaeCables.cxx LeafletContact.cxx
   ClosureValidation.cxx LeafletIntersections.cxx

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ClosureMeasures.h"
+#include "AnnulusHeight.h"
 
 #include <algorithm>
 #include <array>
@@ -1485,31 +1486,24 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
     rows.push_back({ "TentingHeight", -lowest, "mm" });
   }
   rows.push_back({ "TentingVolume", seen.Tenting, "mm3" });
-  // Heights of leaflet points above the annulus at the same angle about the axis (the annulus
-  // height, interpolated around the loop, taken off), so that the horns of a saddle-shaped
-  // annulus do not read as billow or prolapse.
-  std::vector<std::pair<double, double>> rim;
+  // Heights of leaflet points above the annulus as long-axis views take them: in the slice
+  // through the point across the intercommissural line, above the annulus chord joining the
+  // slice's anterior and posterior hinges (AnnulusHeight.h), so that neither the saddle's horns
+  // nor its low commissures read as billow or prolapse.
+  std::vector<std::pair<double, Point3>> rim;
   for (int id : annulusIds)
   {
-    const Point3 q = local[static_cast<Index>(id)];
-    rim.emplace_back(std::atan2(q.y(), q.x()), q.z());
+    const Point3& q = local[static_cast<Index>(id)];
+    rim.emplace_back(std::atan2(q.y(), q.x()), q);
   }
-  std::sort(rim.begin(), rim.end());
-  const auto aboveAnnulus = [&rim](const Point3& q) {
-    const double angle = std::atan2(q.y(), q.x());
-    std::size_t k = 0;
-    while (k < rim.size() && rim[k].first <= angle)
-    {
-      ++k;
-    }
-    const auto& a = rim[(k + rim.size() - 1) % rim.size()];
-    const auto& b = rim[k % rim.size()];
-    double span = b.first - a.first, past = angle - a.first;
-    span += span <= 0.0 ? 2.0 * Pi : 0.0;
-    past += past < 0.0 ? 2.0 * Pi : 0.0;
-    const double f = span > 0.0 ? std::min(1.0, past / span) : 0.0;
-    return q.z() - (a.second + f * (b.second - a.second));
-  };
+  std::sort(rim.begin(), rim.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Point3> loop;
+  for (const auto& entry : rim)
+  {
+    loop.push_back(entry.second);
+  }
+  const AnnulusHeight annulusHeight(loop, across);
+  const auto aboveAnnulus = [&annulusHeight](const Point3& q) { return annulusHeight.Above(q); };
   double highest = 0.0;
   for (Index n = 0; n < nodes; ++n)
   {

@@ -39,9 +39,8 @@
  * the model's landmarks (LandmarksOfModel: the model's own when it carries them, else derived
  * from the deformed ANNULUS, ANTERIOR and FREE_EDGE sets), i.e. from the ventricle to the
  * atrium; the in-plane x is the landmarks' +x (toward A2) projected onto the plane. Heights are
- * signed distances from that plane (positive toward the atrium). Note that with a saddle-shaped
- * annulus the horns themselves stand above the least-squares plane, so billow and prolapse
- * heights include the saddle's half-height near them. Landmarks derived from the mesh take the
+ * signed distances from that plane (positive toward the atrium), except BillowHeight's and
+ * ProlapseHeight's, which are taken above the annulus itself (see there). Landmarks derived from the mesh take the
  * FREE_EDGE nodes' centroid as the ventricular side: without landmarks and without a FREE_EDGE
  * set the axis' sign is not defined by the anatomy.
  *
@@ -92,9 +91,10 @@
  *   the projected annulus: on the same raster, the depth below the plane of the atrial-most
  *   leaflet surface over each pixel centre (no dilation).
  * - BillowHeight [mm]: the highest leaflet node above the annulus, 0 if none is above. Heights
- *   here and in ProlapseHeight are taken above the annulus at the node's angle about the axis
- *   (the annulus loop's height over the plane, interpolated in angle, taken off), so that the
- *   horns of a saddle-shaped annulus do not read as billow or prolapse.
+ *   here and in ProlapseHeight are taken as long-axis echo views take them (AnnulusHeight.h):
+ *   in the slice through the node across the intercommissural line, above the chord joining
+ *   the annulus's anterior and posterior hinges in that slice, so that neither the horns nor
+ *   the low commissures of a saddle-shaped annulus read as billow or prolapse.
  * - BillowVolume [mm3]: the volume between the annulus plane and the atrial-most leaflet surface
  *   where it lies above the plane, over the whole raster (also beyond the annulus outline).
  * - ProlapseHeightA1 … ProlapseHeightP3 [mm]*: the highest node of each Carpentier segment's

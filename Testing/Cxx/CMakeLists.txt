@@ -11,6 +11,7 @@ set(core_tests
   TestSurfaceColumns
   TestResectionPresets
   TestClosureMeasures
+  TestAnnulusHeight
   TestModelPacking
   TestClosureSolver
   TestMembraneMaterial

@@ -46,9 +46,11 @@ def main():
         check(field(half, "Pressure") == 60.0, "%s: the 60 mmHg step shows %s" % (case, field(half, "Pressure")))
 
     normal, prolapse, dilated = (results[c] for c in ("normal_valve", "p2_prolapse", "dilated_annulus"))
-    # What the samples' names promise. Not yet met (the leaflets stop short of each other,
-    # held by chordae cut to their open, diastolic length): each is printed as a shortfall
-    # until it holds, and then it must keep holding.
+    # What the samples' names promise, printed as holds or as a known shortfall. Prolapse is
+    # read as long-axis views read it (above the anterior-posterior hinge chord), so the
+    # saddle's low commissures no longer make every segment of the normal valve read as
+    # prolapse; in this closure model the P2-prolapse sample's long P2 coapts deep against A2
+    # instead of rising above it.
     promises = [
         ("the normal valve closes (orifice %.2f mm2 < 0.5)" % normal["RegurgitantOrificeArea"],
          normal["RegurgitantOrificeArea"] < 0.5),
@@ -58,6 +60,9 @@ def main():
         ("the dilated annulus coapts less than the normal valve (%.1f vs %.1f mm2)" % (
             dilated["CoaptationArea"], normal["CoaptationArea"]),
          dilated["CoaptationArea"] < normal["CoaptationArea"]),
+        ("the normal valve does not prolapse (highest segment %.2f mm <= 2)" % max(
+            normal["ProlapseHeight" + s] for s in ("A1", "A2", "A3", "P1", "P2", "P3")),
+         max(normal["ProlapseHeight" + s] for s in ("A1", "A2", "A3", "P1", "P2", "P3")) <= 2.0),
     ]
     for text, holds in promises:
         print("%s: %s" % ("holds" if holds else "KNOWN SHORTFALL", text))
