@@ -5,6 +5,8 @@
 // mmHg), every point finite, no leaflet node closer to an opposing leaflet mid-surface than 0.85 ×
 // the thickness h (ContactGap ≥ −0.15 h; those below 0.9 h are printed) and every solver array
 // present. The closed (end-systolic) members c01–c04 coapt and leave an orifice of at most 0.5 mm².
+// On the members the generator made prolapse, that scallop has the highest ProlapseHeight, above
+// 2 mm.
 // A table per valve: iterations, solve time, coaptation, orifice, highest prolapse. With --digest
 // every closure measure is printed to 12 digits (all but the solve time), the figures a refactor of
 // the solver must leave unchanged.
@@ -46,6 +48,8 @@ constexpr double TargetGap = 0.9;
 /// and a twentieth of the smallest orifice echocardiography grades (trace, 10 mm²); the pvpython
 /// sample test calls a valve closed below the same figure.
 constexpr double ClosedOrifice = 0.5;
+/// Clinical prolapse: a scallop more than 2 mm above the annulus.
+constexpr double ProlapseThreshold = 2.0;
 /// Members that do not reach full pressure, with what limits them; measured and printed (at a
 /// lower iteration cap, to keep the test short), not asserted.
 const std::map<std::string, std::string> KnownShortfalls = {
@@ -91,7 +95,8 @@ void CloseValve(const std::string& name,
                 const std::string& csv,
                 int columns,
                 double smoothing,
-                bool closedValve)
+                bool closedValve,
+                const std::string& prolapseSegment = std::string())
 {
   vtkSmartPointer<vtkPolyData> cloud = mitraltest::ReadCloudCsv(csv);
   vtkNew<mitraltest::MessageCatcher> catcher;
@@ -216,6 +221,21 @@ void CloseValve(const std::string& name,
                 1.0 + closest / thickness);
   }
   CHECK(closest >= -PenetrationAllowance * thickness);
+  if (!prolapseSegment.empty())
+  {
+    // Where the generator made a scallop prolapse, that scallop rises highest above the
+    // annulus (its long-axis hinge chord), and by more than the clinical 2 mm.
+    if (worst != prolapseSegment || !(prolapse > ProlapseThreshold))
+    {
+      std::printf("  FAILED %s: the highest segment is %s (%.2f mm), not the prolapsed %s\n",
+                  name.c_str(),
+                  worst.c_str(),
+                  prolapse,
+                  prolapseSegment.c_str());
+    }
+    CHECK(worst == prolapseSegment);
+    CHECK(prolapse > ProlapseThreshold);
+  }
   if (closedValve)
   {
     // Traced closed, the free edges 1.1–1.6 mm apart: under pressure they must meet along
@@ -277,8 +297,12 @@ int main(int argc, char* argv[])
     {
       continue;
     }
-    CloseValve(
-      valve.Name, valve.Csv, valve.Columns, valve.Smooth ? 0.0 : NoisySmoothing, valve.Closed);
+    CloseValve(valve.Name,
+               valve.Csv,
+               valve.Columns,
+               valve.Smooth ? 0.0 : NoisySmoothing,
+               valve.Closed,
+               valve.ProlapseSegment);
   }
   CHECK(closed == 4);
   std::printf("\n%d valves closed in %.1f s\n",

@@ -37,6 +37,7 @@ struct FamilyValve
   double LeafletArea = 0.0;
   double AnnulusPerimeter = 0.0;
   std::map<std::string, double> SegmentAreas;
+  std::string ProlapseSegment; ///< the Carpentier segment the generator made prolapse, or empty
 };
 
 inline Eigen::Vector3d JsonPoint(const nlohmann::json& value)
@@ -66,6 +67,10 @@ inline FamilyValve ReadFamilyValve(const std::string& directory, const std::stri
   valve.PosteriorArea = truth.at("posterior_area").get<double>();
   valve.LeafletArea = truth.at("leaflet_area").get<double>();
   valve.AnnulusPerimeter = truth.value("annulus_perimeter", 0.0);
+  if (truth.contains("prolapse_segment") && truth.at("prolapse_segment").is_string())
+  {
+    valve.ProlapseSegment = truth.at("prolapse_segment").get<std::string>();
+  }
   for (const auto& [segment, area] : truth.at("segment_areas").items())
   {
     valve.SegmentAreas[segment] = area.get<double>();
