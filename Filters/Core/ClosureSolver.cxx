@@ -169,6 +169,7 @@ private:
   std::vector<Point3> Normals;  ///< per membrane, current unit normal
 
   std::unique_ptr<WorkerPool> Pool; ///< null: the serial loops
+  std::vector<double> StepEnergy;   ///< per free node, vᵀ M v of its last step
   MembraneSlotForces MembraneSlot;
   HingeSlotForces HingeSlot;
   NodeSlots MembraneNodeSlots;           ///< per node, its membrane corners' slots
@@ -333,6 +334,7 @@ void Solver::Setup(std::vector<std::string>& warnings)
   if (threads > 1)
   {
     this->Pool = std::make_unique<WorkerPool>(threads);
+    this->Contact.UsePool(this->Pool.get());
     this->MembraneSlot.Resize(this->Membranes.size());
     this->HingeSlot.Resize(this->Hinges.size());
     this->MembraneNodeSlots.Build(n,
@@ -581,32 +583,60 @@ bool Solver::Relax(double pressure,
     }
     const double keep = power < 0.0 ? 0.0 : (1.0 - 0.5 * damping) / (1.0 + 0.5 * damping);
     const double push = 1.0 / (1.0 + 0.5 * damping);
-    massNorm = 0.0;
-    for (int i : this->FreeNodes)
+    // Each free node's step; on the threads when the element loops are, its vᵀ M v summed
+    // afterwards in node order either way.
+    const int free = static_cast<int>(this->FreeNodes.size());
+    const auto step = [&](int first, int last)
     {
-      if (this->Branch[i])
+      for (int k = first; k < last; ++k)
       {
-        continue; // placed below, at the balance of its cables
+        const int i = this->FreeNodes[k];
+        if (this->Branch[i])
+        {
+          this->StepEnergy[k] = 0.0; // placed below, at the balance of its cables
+          continue;
+        }
+        Sym3 mass = this->Nodal.Bound[i];
+        const double floor = MassFloor * (mass.m[0] + mass.m[1] + mass.m[2]) / 3.0 + 1e-300;
+        mass.AddIsotropic(floor);
+        for (double& value : mass.m)
+        {
+          value *= MassFactor;
+        }
+        Point3 v = keep * this->V[i] + push * SolveSym(mass, this->Nodal.R[i]);
+        const double speed = v.norm();
+        if (speed > maximumStep)
+        {
+          v *= maximumStep / speed;
+        }
+        this->V[i] = v;
+        this->X[i] += v;
+        this->Previous[i] = this->Nodal.R[i];
+        this->StepEnergy[k] = v.x() * (mass.m[0] * v.x() + mass.m[3] * v.y() + mass.m[4] * v.z()) +
+                              v.y() * (mass.m[3] * v.x() + mass.m[1] * v.y() + mass.m[5] * v.z()) +
+                              v.z() * (mass.m[4] * v.x() + mass.m[5] * v.y() + mass.m[2] * v.z());
       }
-      Sym3 mass = this->Nodal.Bound[i];
-      const double floor = MassFloor * (mass.m[0] + mass.m[1] + mass.m[2]) / 3.0 + 1e-300;
-      mass.AddIsotropic(floor);
-      for (double& value : mass.m)
-      {
-        value *= MassFactor;
-      }
-      Point3 v = keep * this->V[i] + push * SolveSym(mass, this->Nodal.R[i]);
-      const double speed = v.norm();
-      if (speed > maximumStep)
-      {
-        v *= maximumStep / speed;
-      }
-      this->V[i] = v;
-      this->X[i] += v;
-      this->Previous[i] = this->Nodal.R[i];
-      massNorm += v.x() * (mass.m[0] * v.x() + mass.m[3] * v.y() + mass.m[4] * v.z()) +
-                  v.y() * (mass.m[3] * v.x() + mass.m[1] * v.y() + mass.m[5] * v.z()) +
-                  v.z() * (mass.m[4] * v.x() + mass.m[5] * v.y() + mass.m[2] * v.z());
+    };
+    this->StepEnergy.resize(static_cast<std::size_t>(free));
+    if (this->Pool && this->PreferThreads)
+    {
+      const int workers = this->Pool->Size();
+      this->Pool->Run(
+        [&](int worker)
+        {
+          int first = 0, last = 0;
+          ShareOf(free, worker, workers, first, last);
+          step(first, last);
+        });
+    }
+    else
+    {
+      step(0, free);
+    }
+    massNorm = 0.0;
+    for (double energy : this->StepEnergy)
+    {
+      massNorm += energy;
     }
     EquilibrateChordalBranches(
       this->Branches, this->Chordae.Cables, BranchSweeps, maximumStep, this->X);

@@ -305,10 +305,10 @@ void LeafletContact::AddForces(const std::vector<Membrane>& membranes,
 void LeafletContact::BuildPairs(const std::vector<Membrane>& membranes,
                                 const std::vector<Point3>& x)
 {
-  const double h = this->Thickness;
-  const double cutoff = 2.0 * h;
-  const double exclusion2 = 4.0 * h * h;
-  Point3 low = Point3::Constant(std::numeric_limits<double>::max());
+  const double cutoff = 2.0 * this->Thickness;
+  NodeGrid grid;
+  Point3& low = grid.Low;
+  low = Point3::Constant(std::numeric_limits<double>::max());
   Point3 high = -low;
   for (int i : this->ContactNodes)
   {
@@ -324,12 +324,14 @@ void LeafletContact::BuildPairs(const std::vector<Membrane>& membranes,
   {
     cell *= 1.5;
   }
-  const int nx = static_cast<int>(span.x() / cell) + 1;
-  const int ny = static_cast<int>(span.y() / cell) + 1;
-  const int nz = static_cast<int>(span.z() / cell) + 1;
+  grid.Cell = cell;
+  const int nx = grid.Nx = static_cast<int>(span.x() / cell) + 1;
+  const int ny = grid.Ny = static_cast<int>(span.y() / cell) + 1;
+  const int nz = grid.Nz = static_cast<int>(span.z() / cell) + 1;
   auto cellOf = [&](double v, double origin, int count)
   { return std::min(std::max(static_cast<int>((v - origin) / cell), 0), count - 1); };
-  std::vector<int> start(static_cast<std::size_t>(nx) * ny * nz + 1, 0);
+  std::vector<int>& start = grid.Start;
+  start.assign(static_cast<std::size_t>(nx) * ny * nz + 1, 0);
   std::vector<int> cellIndex(this->ContactNodes.size());
   for (std::size_t k = 0; k < this->ContactNodes.size(); ++k)
   {
@@ -342,7 +344,8 @@ void LeafletContact::BuildPairs(const std::vector<Membrane>& membranes,
   {
     start[c] += start[c - 1];
   }
-  std::vector<int> members(this->ContactNodes.size());
+  std::vector<int>& members = grid.Members;
+  members.resize(this->ContactNodes.size());
   {
     std::vector<int> fill(start.begin(), start.end() - 1);
     for (std::size_t k = 0; k < this->ContactNodes.size(); ++k)
@@ -351,9 +354,59 @@ void LeafletContact::BuildPairs(const std::vector<Membrane>& membranes,
     }
   }
 
+  // Each worker scans its share of the triangles; the pairs are one sorted list whatever the
+  // shares.
+  const int workers = this->Pool ? this->Pool->Size() : 1;
+  std::vector<std::vector<ContactPair>> shares(static_cast<std::size_t>(workers));
+  const auto scan = [&](int worker)
+  {
+    int first = 0, last = 0;
+    ShareOf(static_cast<int>(membranes.size()), worker, workers, first, last);
+    std::vector<ContactPair>& found = shares[static_cast<std::size_t>(worker)];
+    found.reserve((this->Pairs.size() + 64) / static_cast<std::size_t>(workers));
+    this->ScanTriangles(membranes, x, first, last, grid, found);
+  };
+  if (this->Pool)
+  {
+    this->Pool->Run(scan);
+  }
+  else
+  {
+    scan(0);
+  }
   std::vector<ContactPair> found;
   found.reserve(this->Pairs.size() + 64);
-  for (std::size_t t = 0; t < membranes.size(); ++t)
+  for (const std::vector<ContactPair>& share : shares)
+  {
+    found.insert(found.end(), share.begin(), share.end());
+  }
+  std::sort(found.begin(),
+            found.end(),
+            [](const ContactPair& p, const ContactPair& q)
+            { return PairKey(p.Triangle, p.Node) < PairKey(q.Triangle, q.Node); });
+  this->Pairs.swap(found);
+  this->BuildPositions = x;
+  this->PairsValid = true;
+}
+
+void LeafletContact::ScanTriangles(const std::vector<Membrane>& membranes,
+                                   const std::vector<Point3>& x,
+                                   int first,
+                                   int last,
+                                   const NodeGrid& grid,
+                                   std::vector<ContactPair>& found) const
+{
+  const double h = this->Thickness;
+  const double cutoff = 2.0 * h;
+  const double exclusion2 = 4.0 * h * h;
+  const Point3& low = grid.Low;
+  const int nx = grid.Nx, ny = grid.Ny, nz = grid.Nz;
+  const double cell = grid.Cell;
+  const std::vector<int>& start = grid.Start;
+  const std::vector<int>& members = grid.Members;
+  auto cellOf = [&](double v, double origin, int count)
+  { return std::min(std::max(static_cast<int>((v - origin) / cell), 0), count - 1); };
+  for (int t = first; t < last; ++t)
   {
     const int* nd = membranes[t].Node;
     const Point3& a = x[nd[0]];
@@ -411,12 +464,5 @@ void LeafletContact::BuildPairs(const std::vector<Membrane>& membranes,
       }
     }
   }
-  std::sort(found.begin(),
-            found.end(),
-            [](const ContactPair& p, const ContactPair& q)
-            { return PairKey(p.Triangle, p.Node) < PairKey(q.Triangle, q.Node); });
-  this->Pairs.swap(found);
-  this->BuildPositions = x;
-  this->PairsValid = true;
 }
 } // namespace mitral::closure

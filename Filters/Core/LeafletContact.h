@@ -11,6 +11,7 @@
 #ifndef MitralKit_LeafletContact_h
 #define MitralKit_LeafletContact_h
 
+#include "ClosureThreads.h"
 #include "MembraneElements.h"
 #include "NodalAssembly.h"
 
@@ -62,6 +63,9 @@ public:
   /// The largest squared distance a leaflet node has moved since the pairs were
   /// built.
   double LargestMoveSquared(const std::vector<Point3>& x) const;
+  /// Threads for the pair search (null: serial). The pairs do not depend on it: each worker
+  /// scans its share of the triangles and the pairs are sorted as one list.
+  void UsePool(WorkerPool* pool) { this->Pool = pool; }
   bool HasPairs() const { return this->PairsValid; }
   void Invalidate() { this->PairsValid = false; }
 
@@ -80,15 +84,35 @@ public:
   const std::vector<int>& Nodes() const { return this->ContactNodes; }
 
 private:
+  /// The contact nodes bucketed in a uniform grid (cells of at least 2 h): cell (i, j, k)'s
+  /// members are Members[Start[c], Start[c + 1]), c = (k Ny + j) Nx + i.
+  struct NodeGrid
+  {
+    Point3 Low = Point3::Zero();
+    double Cell = 1.0;
+    int Nx = 1, Ny = 1, Nz = 1;
+    std::vector<int> Start;
+    std::vector<int> Members;
+  };
+  /// The pairs of triangles [@p first, @p last) with the nodes of @p grid within 2 h, appended
+  /// to @p found (each with its side: the known pair's, else the node's side now).
+  void ScanTriangles(const std::vector<Membrane>& membranes,
+                     const std::vector<Point3>& x,
+                     int first,
+                     int last,
+                     const NodeGrid& grid,
+                     std::vector<ContactPair>& found) const;
+
   double Thickness = 0.0;
   double Modulus = 0.0;            ///< k_c (MPa / mm)
   std::vector<int> ContactNodes;   ///< leaflet nodes
   std::vector<int> NeighbourStart; ///< CSR mesh neighbours of every node
   std::vector<int> Neighbours;
-  std::vector<Point3> Exclusion;  ///< positions after step 0
-  std::vector<int> Joined;        ///< per node: the lowest id at its position after step 0
-  std::vector<int> RingStart;     ///< CSR: per node, the nodes two mesh edges or fewer away
-  std::vector<int> Ring;          ///< (joined where step 0 made nodes coincide), ascending
+  std::vector<Point3> Exclusion; ///< positions after step 0
+  std::vector<int> Joined;       ///< per node: the lowest id at its position after step 0
+  std::vector<int> RingStart;    ///< CSR: per node, the nodes two mesh edges or fewer away
+  std::vector<int> Ring;         ///< (joined where step 0 made nodes coincide), ascending
+  WorkerPool* Pool = nullptr;
   std::vector<ContactPair> Pairs; ///< sorted by PairKey
   std::vector<Point3> BuildPositions;
   bool PairsValid = false;
