@@ -14,8 +14,11 @@
         shortest edge). Then the closure measures of the mesh as it stands, the same rows from
         the same code as Valve Closure's table: CoaptationArea, CoaptationLength,
         CoaptationHeightMin / Mean / Max, RegurgitantOrificeArea, TentingHeight, TentingVolume,
-        BillowHeight, BillowVolume and ProlapseHeightA1 to P3 (above the least-squares annulus
-        plane). On a CalculiX result, apply Warp By Vector with its Displacement first. Rows
+        BillowHeight, BillowVolume and ProlapseHeightA1 to P3 (tenting and the volumes against
+        the least-squares annulus plane; billow and prolapse heights above the annulus as the
+        long-axis view takes it: in the slice through the point across the intercommissural
+        line, above the chord joining that slice's anterior and posterior hinges). On a
+        CalculiX result, apply Warp By Vector with its Displacement first. Rows
         whose sets are absent are left out.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
