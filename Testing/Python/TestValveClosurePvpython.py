@@ -46,7 +46,8 @@ def main():
         check(field(half, "Pressure") == 60.0, "%s: the 60 mmHg step shows %s" % (case, field(half, "Pressure")))
 
     normal, prolapse, dilated = (results[c] for c in ("normal_valve", "p2_prolapse", "dilated_annulus"))
-    # What the samples' names promise, printed as holds or as a known shortfall. Prolapse is
+    # What the samples' names promise, printed as holds or as a known shortfall (and asserted
+    # once they hold). Prolapse is
     # read as long-axis views read it (above the anterior-posterior hinge chord), so the
     # saddle's low commissures no longer make every segment of the normal valve read as
     # prolapse; in this closure model the P2-prolapse sample's long P2 coapts deep against A2
@@ -66,6 +67,10 @@ def main():
     ]
     for text, holds in promises:
         print("%s: %s" % ("holds" if holds else "KNOWN SHORTFALL", text))
+    # Those that hold now must keep holding.
+    known = ("the normal valve closes", "the P2 prolapse valve's P2 rises")
+    for text, holds in promises:
+        check(holds or text.startswith(known), "a promise that held no longer does: " + text)
     # The orifice shrinks from the dilated annulus to the normal valve in any case.
     check(dilated["RegurgitantOrificeArea"] > normal["RegurgitantOrificeArea"],
           "the dilated valve leaks less than the normal one")
@@ -85,6 +90,11 @@ def main():
         "holds" if after["Converged"] == 1 else "KNOWN SHORTFALL", after["PressureReached"]))
     print("%s: the resection reduces the P2 prolapse" % (
         "holds" if after["ProlapseHeightP2"] < prolapse["ProlapseHeightP2"] else "KNOWN SHORTFALL"))
+    check(after["Converged"] == 1 and after["PressureReached"] == 120.0,
+          "the repaired valve no longer reaches 120 mmHg")
+    check(after["ProlapseHeightP2"] < prolapse["ProlapseHeightP2"],
+          "the resection no longer lowers P2 (%.2f -> %.2f mm)" % (
+              prolapse["ProlapseHeightP2"], after["ProlapseHeightP2"]))
 
     # Bad input: an error naming the value, and an empty output.
     bad = ValveClosure(Input=ChordaeGenerator(Input=leaflet), PeakPressure=-5.0)  # noqa: F821
