@@ -14,8 +14,9 @@
         neochordae to it, complete rings at the automatic size and the four nearest labels, an
         edge-to-edge stitch at A2-P2, and the resection (preset and 6 mm), the neochordae and the
         stitch with the automatic ring. The output is the ranking table, best first: no prolapse
-        (free edge at most 2 mm above the annulus plane), at most mild residual regurgitation
-        (orifice below 20 mm2), no tissue removed before tissue removed, no orifice, the longer
+        (free edge at most 2 mm above the annulus hinges in each long-axis slice), at most mild
+        residual regurgitation (orifice below 20 mm2; beyond it the lower grade, then the
+        smaller orifice), no tissue removed before tissue removed, no orifice, the longer
         coaptation height, less tissue removed. OutputFolder receives plan.csv, plan.png,
         plan.pvsm (the top three closed valves side by side: File, Load State) and every
         closed valve as CANDIDATE.vtu. Takes one to one and a half minutes on two free cores.

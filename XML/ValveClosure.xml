@@ -15,7 +15,7 @@
         arrays Displacement, ContactGap and Coapted and cell arrays MembraneStress,
         MembraneStrain and ChordForce; output 1 is a table of CoaptationArea, CoaptationLength,
         CoaptationHeightMin / Mean / Max, RegurgitantOrificeArea, tenting and billow,
-        ProlapseHeightA1 to P3 (above the annulus's anterior-posterior hinge chord in each
+        FreeEdgeHeight, ProlapseHeightA1 to P3 (above the annulus's anterior-posterior hinge chord in each
         long-axis slice, as in Valve Metrics), MaxMembraneStress, MaxChordForce and the solver state
         (Converged, PressureReached, Iterations, ResidualNorm, SolveTime). A valve that cannot
         reach equilibrium keeps its last state, with Converged 0 and a warning naming the

@@ -14,7 +14,7 @@
         shortest edge). Then the closure measures of the mesh as it stands, the same rows from
         the same code as Valve Closure's table: CoaptationArea, CoaptationLength,
         CoaptationHeightMin / Mean / Max, RegurgitantOrificeArea, TentingHeight, TentingVolume,
-        BillowHeight, BillowVolume and ProlapseHeightA1 to P3 (tenting and the volumes against
+        BillowHeight, BillowVolume, FreeEdgeHeight and ProlapseHeightA1 to P3 (tenting and the volumes against
         the least-squares annulus plane; billow and prolapse heights above the annulus as the
         long-axis view takes it: in the slice through the point across the intercommissural
         line, above the chord joining that slice's anterior and posterior hinges). On a

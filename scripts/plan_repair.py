@@ -16,12 +16,15 @@ an edge-to-edge stitch at A2-P2; and the resection (preset and 6 mm), the neocho
 stitch each with the automatic ring: 15 candidates. Each is closed by ValveClosure at 120 mmHg.
 
 Ranking (documented in the README, section "Repair planning"), best first:
-1. the free edge must not rise more than 2 mm above the least-squares annulus plane
-   (Carpentier's prolapse: the free edge overriding the plane of the orifice; a leaflet body
-   that bulges above the plane with its edge below is billowing, not prolapse);
+1. the free edge must not rise more than 2 mm above the annulus (ValveClosure's
+   FreeEdgeHeight: above the chord joining the annulus's anterior and posterior hinges in
+   each long-axis slice, as echocardiography judges prolapse; Carpentier's prolapse is the
+   free edge overriding the orifice, and a leaflet body that bulges above the annulus with its
+   edge below is billowing, not prolapse);
 2. residual regurgitation at most mild (effective regurgitant orifice < 20 mm2, the ASE/EACVI
    grading of Zoghbi et al. 2017: mild < 20, moderate < 40, severe >= 40 mm2; a repair is judged
-   successful when it leaves no more than mild MR); beyond that, the lower grade;
+   successful when it leaves no more than mild MR); beyond that, the lower grade, and within
+   a grade the smaller orifice;
 3. among those, no tissue removed before tissue removed ("respect rather than resect", Perier
    et al. 2008): resection is warranted only when it buys what the others cannot;
 4. no regurgitant orifice (< 1 mm2) before a small one;
@@ -51,7 +54,7 @@ import cohort  # noqa: E402  (the procedure registry, the claim files, VTK messa
 
 SEGMENTS = ("A1", "A2", "A3", "P1", "P2", "P3")
 GRADES = ((1.0, "none"), (20.0, "mild"), (40.0, "moderate"), (math.inf, "severe"))
-PROLAPSE_LIMIT = 2.0  # mm, free edge above the annulus plane
+PROLAPSE_LIMIT = 2.0  # mm, free edge above the annulus (ValveClosure's FreeEdgeHeight)
 RING_COUNT = 5  # ring labels tried: the automatic size and the nearest labels about it
 RING_LABELS = (24, 40)  # smallest and largest complete ring label (mm)
 RESECTION_WIDTHS = (6, 10)  # mm, beside the segment preset's own width
@@ -106,11 +109,6 @@ def free_edge_heights(mesh):
                     highest = max(highest, m[8] * x + m[9] * y + m[10] * z + m[11])
         heights[segment] = highest
     return heights
-
-
-def free_edge_height(mesh):
-    """Highest free-edge node above the valve frame's annulus plane (mm), over all segments."""
-    return max(free_edge_heights(mesh).values(), default=math.nan)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -302,7 +300,6 @@ def close_candidate(filters, valve, name, load_steps=LOAD_STEPS):
         messages.update(closure, "ValveClosure")
         table_rows(closure.GetOutputDataObject(1), "closed.", row)
         closed = closure.GetOutputDataObject(0)
-        row["closed.FreeEdgeHeight"] = "%.6g" % free_edge_height(closed)
         row.update(status=cohort.DONE, error="", warnings=" ".join(messages.warnings),
                    build_seconds="%.3f" % (built - started),
                    closure_seconds="%.3f" % (time.perf_counter() - built))
@@ -481,8 +478,9 @@ def rank(rows):
         row["prolapse"] = "yes" if not edge <= PROLAPSE_LIMIT else "no"
         acceptable = grade(orifice) <= 1
         return (not converged, not edge <= PROLAPSE_LIMIT, 0 if acceptable else grade(orifice),
-                acceptable and removed > 0.0, grade(orifice) > 0, -coaptation_height(row), removed,
-                number(row, "closed.MaxMembraneStress", math.inf), orifice)
+                0.0 if acceptable else orifice, acceptable and removed > 0.0, grade(orifice) > 0,
+                -coaptation_height(row), removed, number(row, "closed.MaxMembraneStress", math.inf),
+                orifice)
 
     ordered = sorted(rows, key=key)
     for k, row in enumerate(ordered):

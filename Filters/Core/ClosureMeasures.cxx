@@ -1514,6 +1514,20 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
   }
   rows.push_back({ "BillowHeight", highest, "mm" });
   rows.push_back({ "BillowVolume", seen.Billow, "mm3" });
+  // The free edge's highest node on the same reference: Carpentier's prolapse, the free edge
+  // overriding the orifice, as against a body that billows with its edge below.
+  double edge = -Infinity;
+  for (int id : ValidNodeIds(deformed, "FREE_EDGE"))
+  {
+    if (shells.OnLeaflet[static_cast<Index>(id)])
+    {
+      edge = std::max(edge, aboveAnnulus(local[static_cast<Index>(id)]));
+    }
+  }
+  if (edge > -Infinity)
+  {
+    rows.push_back({ "FreeEdgeHeight", edge, "mm" });
+  }
 
   for (int s = 0; s < SegmentCount; ++s)
   {

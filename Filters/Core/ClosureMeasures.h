@@ -95,6 +95,10 @@
  *   in the slice through the node across the intercommissural line, above the chord joining
  *   the annulus's anterior and posterior hinges in that slice, so that neither the horns nor
  *   the low commissures of a saddle-shaped annulus read as billow or prolapse.
+ * - FreeEdgeHeight [mm]*: the highest FREE_EDGE node above the annulus, on the same reference
+ *   as BillowHeight (negative when the whole free edge lies below it): more than 2 mm is
+ *   Carpentier's prolapse, the free edge overriding the orifice, where a leaflet body above the
+ *   annulus with its edge below is billowing. Left out without a FREE_EDGE set.
  * - BillowVolume [mm3]: the volume between the annulus plane and the atrial-most leaflet surface
  *   where it lies above the plane, over the whole raster (also beyond the annulus outline).
  * - ProlapseHeightA1 … ProlapseHeightP3 [mm]*: the highest node of each Carpentier segment's

@@ -270,7 +270,8 @@ void TestClosedBand()
   {
     CHECK_NEAR(FindMeasure(rows, std::string("ProlapseHeight") + segment), 0.0, 1e-12);
   }
-  CHECK(rows.size() == 16u);
+  CHECK_NEAR(FindMeasure(rows, "FreeEdgeHeight"), -valve.H, 1e-12);
+  CHECK(rows.size() == 17u);
 
   // A smaller tolerance: the strip narrows with it.
   const std::vector<ValveMeasure> tight = mitral::MeasureClosure(model, valve.T, 0.01);
@@ -318,7 +319,7 @@ void TestGaps()
   CHECK_NEAR(FindMeasure(rows, "CoaptationLength"), 0.0, 1e-12);
   CHECK(std::isnan(FindMeasure(rows, "CoaptationHeightMean")));
   CHECK(std::isnan(FindMeasure(rows, "TentingHeight")));
-  CHECK(rows.size() == 12u);
+  CHECK(rows.size() == 13u);
 
   BandValve wide;
   wide.Gap = 1.0;
@@ -361,6 +362,14 @@ void TestProlapseBump()
     CHECK_NEAR(FindMeasure(rows, std::string("ProlapseHeight") + segment), 0.0, 1e-12);
   }
   CHECK_NEAR(FindMeasure(rows, "BillowHeight"), 2.5, 1e-12);
+  // The bump is in the body: the free edge stays where the band hangs it, H below the annulus.
+  CHECK_NEAR(FindMeasure(rows, "FreeEdgeHeight"), -valve.H, 1e-12);
+  // A free-edge node of P2 raised 3 mm above the annulus overrides it.
+  FEModel flail = model;
+  flail.Nodes[valve.Node(1, valve.Nx / 2, valve.Ny + valve.Nh)].z() = 3.0;
+  const std::vector<ValveMeasure> overriding = mitral::MeasureClosure(flail, valve.T);
+  CHECK_NEAR(FindMeasure(overriding, "FreeEdgeHeight"), 3.0, 1e-12);
+  CHECK_NEAR(FindMeasure(overriding, "ProlapseHeightP2"), 3.0, 1e-12);
   // A pyramid of 2.5 mm over the node's six triangles (0.75 mm²); the raster (0.1 mm) samples
   // it within a few per cent.
   CHECK_NEAR(FindMeasure(rows, "BillowVolume"), 2.5 * 0.75 / 3.0, 0.05 * 0.625);
