@@ -1437,18 +1437,21 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
     rows.push_back({ "CoaptationHeightMax", *std::max_element(heights.begin(), heights.end()), "mm" });
   }
 
-  // Seen along the axis.
-  std::vector<std::pair<double, Point2>> ordered;
+  // Seen along the axis. The annulus loop in plane coordinates, ordered by angle: the outline
+  // of the raster and the reference of the heights below.
+  std::vector<std::pair<double, Point3>> ordered;
   for (int id : annulusIds)
   {
-    const Point2 q = plane.ToPlane(deformed.Nodes[static_cast<Index>(id)]).head<2>();
+    const Point3 q = plane.ToPlane(deformed.Nodes[static_cast<Index>(id)]);
     ordered.emplace_back(std::atan2(q.y(), q.x()), q);
   }
   std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Point3> loop;
   std::vector<Point2> polygon;
   for (const auto& entry : ordered)
   {
-    polygon.push_back(entry.second);
+    loop.push_back(entry.second);
+    polygon.push_back(entry.second.head<2>());
   }
   // An edge-to-edge stitch splits the orifice by the line through the stitch nodes' centre
   // across the intercommissural direction.
@@ -1489,27 +1492,16 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
   // Heights of leaflet points above the annulus as long-axis views take them: in the slice
   // through the point across the intercommissural line, above the annulus chord joining the
   // slice's anterior and posterior hinges (AnnulusHeight.h), so that neither the saddle's horns
-  // nor its low commissures read as billow or prolapse.
-  std::vector<std::pair<double, Point3>> rim;
-  for (int id : annulusIds)
-  {
-    const Point3& q = local[static_cast<Index>(id)];
-    rim.emplace_back(std::atan2(q.y(), q.x()), q);
-  }
-  std::sort(rim.begin(), rim.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<Point3> loop;
-  for (const auto& entry : rim)
-  {
-    loop.push_back(entry.second);
-  }
+  // nor its low commissures read as billow or prolapse. Once per leaflet node.
   const AnnulusHeight annulusHeight(loop, across);
-  const auto aboveAnnulus = [&annulusHeight](const Point3& q) { return annulusHeight.Above(q); };
+  std::vector<double> above(nodes, -Infinity);
   double highest = 0.0;
   for (Index n = 0; n < nodes; ++n)
   {
     if (shells.OnLeaflet[n])
     {
-      highest = std::max(highest, aboveAnnulus(local[n]));
+      above[n] = annulusHeight.Above(local[n]);
+      highest = std::max(highest, above[n]);
     }
   }
   rows.push_back({ "BillowHeight", highest, "mm" });
@@ -1519,10 +1511,7 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
   double edge = -Infinity;
   for (int id : ValidNodeIds(deformed, "FREE_EDGE"))
   {
-    if (shells.OnLeaflet[static_cast<Index>(id)])
-    {
-      edge = std::max(edge, aboveAnnulus(local[static_cast<Index>(id)]));
-    }
+    edge = std::max(edge, above[static_cast<Index>(id)]); // -infinity off the leaflets
   }
   if (edge > -Infinity)
   {
@@ -1549,7 +1538,7 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
       }
       for (int k = 0; k < count; ++k)
       {
-        top = std::max(top, aboveAnnulus(local[static_cast<Index>(c[k])]));
+        top = std::max(top, above[static_cast<Index>(c[k])]); // a valid shell's corners are on it
       }
     }
     if (top > -Infinity)

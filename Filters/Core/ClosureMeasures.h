@@ -39,10 +39,10 @@
  * the model's landmarks (LandmarksOfModel: the model's own when it carries them, else derived
  * from the deformed ANNULUS, ANTERIOR and FREE_EDGE sets), i.e. from the ventricle to the
  * atrium; the in-plane x is the landmarks' +x (toward A2) projected onto the plane. Heights are
- * signed distances from that plane (positive toward the atrium), except BillowHeight's and
- * ProlapseHeight's, which are taken above the annulus itself (see there). Landmarks derived from the mesh take the
- * FREE_EDGE nodes' centroid as the ventricular side: without landmarks and without a FREE_EDGE
- * set the axis' sign is not defined by the anatomy.
+ * signed distances from that plane (positive toward the atrium), except BillowHeight's,
+ * FreeEdgeHeight's and ProlapseHeight's, which are taken above the annulus itself (see there).
+ * Landmarks derived from the mesh take the FREE_EDGE nodes' centroid as the ventricular side:
+ * without landmarks and without a FREE_EDGE set the axis' sign is not defined by the anatomy.
  *
  * **Rows** (units in brackets; rows marked * are left out as said):
  * - CoaptationArea [mm2]: half the leaflet area whose (linearly interpolated) ContactGap is at

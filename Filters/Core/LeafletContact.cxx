@@ -328,16 +328,14 @@ void LeafletContact::BuildPairs(const std::vector<Membrane>& membranes,
   const int nx = grid.Nx = static_cast<int>(span.x() / cell) + 1;
   const int ny = grid.Ny = static_cast<int>(span.y() / cell) + 1;
   const int nz = grid.Nz = static_cast<int>(span.z() / cell) + 1;
-  auto cellOf = [&](double v, double origin, int count)
-  { return std::min(std::max(static_cast<int>((v - origin) / cell), 0), count - 1); };
   std::vector<int>& start = grid.Start;
   start.assign(static_cast<std::size_t>(nx) * ny * nz + 1, 0);
   std::vector<int> cellIndex(this->ContactNodes.size());
   for (std::size_t k = 0; k < this->ContactNodes.size(); ++k)
   {
     const Point3& p = x[this->ContactNodes[k]];
-    cellIndex[k] = (cellOf(p.z(), low.z(), nz) * ny + cellOf(p.y(), low.y(), ny)) * nx +
-                   cellOf(p.x(), low.x(), nx);
+    cellIndex[k] = (grid.CellOf(p.z(), low.z(), nz) * ny + grid.CellOf(p.y(), low.y(), ny)) * nx +
+                   grid.CellOf(p.x(), low.x(), nx);
     ++start[cellIndex[k] + 1];
   }
   for (std::size_t c = 1; c < start.size(); ++c)
@@ -401,11 +399,8 @@ void LeafletContact::ScanTriangles(const std::vector<Membrane>& membranes,
   const double exclusion2 = 4.0 * h * h;
   const Point3& low = grid.Low;
   const int nx = grid.Nx, ny = grid.Ny, nz = grid.Nz;
-  const double cell = grid.Cell;
   const std::vector<int>& start = grid.Start;
   const std::vector<int>& members = grid.Members;
-  auto cellOf = [&](double v, double origin, int count)
-  { return std::min(std::max(static_cast<int>((v - origin) / cell), 0), count - 1); };
   for (int t = first; t < last; ++t)
   {
     const int* nd = membranes[t].Node;
@@ -414,9 +409,9 @@ void LeafletContact::ScanTriangles(const std::vector<Membrane>& membranes,
     const Point3& c = x[nd[2]];
     const Point3 boxLow = a.cwiseMin(b).cwiseMin(c) - Point3::Constant(cutoff);
     const Point3 boxHigh = a.cwiseMax(b).cwiseMax(c) + Point3::Constant(cutoff);
-    const int x0 = cellOf(boxLow.x(), low.x(), nx), x1 = cellOf(boxHigh.x(), low.x(), nx);
-    const int y0 = cellOf(boxLow.y(), low.y(), ny), y1 = cellOf(boxHigh.y(), low.y(), ny);
-    const int z0 = cellOf(boxLow.z(), low.z(), nz), z1 = cellOf(boxHigh.z(), low.z(), nz);
+    const int x0 = grid.CellOf(boxLow.x(), low.x(), nx), x1 = grid.CellOf(boxHigh.x(), low.x(), nx);
+    const int y0 = grid.CellOf(boxLow.y(), low.y(), ny), y1 = grid.CellOf(boxHigh.y(), low.y(), ny);
+    const int z0 = grid.CellOf(boxLow.z(), low.z(), nz), z1 = grid.CellOf(boxHigh.z(), low.z(), nz);
     const Point3 normal = (b - a).cross(c - a).normalized();
     for (int iz = z0; iz <= z1; ++iz)
     {

@@ -15,6 +15,7 @@
 #include "MembraneElements.h"
 #include "NodalAssembly.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace mitral::closure
@@ -93,6 +94,12 @@ private:
     int Nx = 1, Ny = 1, Nz = 1;
     std::vector<int> Start;
     std::vector<int> Members;
+    /// The cell index along one axis of coordinate @p v (@p origin its low, @p count cells),
+    /// clamped to the grid.
+    int CellOf(double v, double origin, int count) const
+    {
+      return std::min(std::max(static_cast<int>((v - origin) / this->Cell), 0), count - 1);
+    }
   };
   /// The pairs of triangles [@p first, @p last) with the nodes of @p grid within 2 h, appended
   /// to @p found (each with its side: the known pair's, else the node's side now).

@@ -47,11 +47,10 @@ def main():
 
     normal, prolapse, dilated = (results[c] for c in ("normal_valve", "p2_prolapse", "dilated_annulus"))
     # What the samples' names promise, printed as holds or as a known shortfall (and asserted
-    # once they hold). Prolapse is
-    # read as long-axis views read it (above the anterior-posterior hinge chord), so the
-    # saddle's low commissures no longer make every segment of the normal valve read as
-    # prolapse; in this closure model the P2-prolapse sample's long P2 coapts deep against A2
-    # instead of rising above it.
+    # once they hold). Prolapse is read as long-axis views read it (above the anterior-posterior
+    # hinge chord), so the saddle's low commissures no longer make every segment of the normal
+    # valve read as prolapse; in this closure model the P2-prolapse sample's long P2 coapts deep
+    # against A2 instead of rising above it.
     promises = [
         ("the normal valve closes (orifice %.2f mm2 < 0.5)" % normal["RegurgitantOrificeArea"],
          normal["RegurgitantOrificeArea"] < 0.5),
