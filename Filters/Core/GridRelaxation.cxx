@@ -8,6 +8,13 @@
 
 namespace mitral
 {
+namespace
+{
+/// RaiseSmallestAngles' passes, per averaging sweep asked for (each pass moves a node by a
+/// fraction of its room; passes end early once none helps).
+constexpr int RaiseSweeps = 4;
+}
+
 double SplitMinimumAngle(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
 {
   const Point3 first[3] = { a, b, c };
@@ -38,26 +45,196 @@ double CellMinimumAngle(const LeafletGrid& grid, int j, int i)
   return std::max(SplitMinimumAngle(a, b, c, d), SplitMinimumAngle(b, c, d, a));
 }
 
-int RelaxGrid(LeafletGrid& grid,
-              std::vector<double>& t,
-              std::vector<double>& s,
-              double period,
-              const SurfaceMap& surface,
-              double targetAngle,
-              int sweeps)
+namespace
+{
+/// Unit normal of cell (j, i) (the cross product of its diagonals).
+Point3 CellNormal(const LeafletGrid& grid, int j, int i)
+{
+  const int next = (j + 1) % grid.Columns;
+  const Point3 d1 = grid.Nodes[static_cast<std::size_t>(grid.NodeId(next, i + 1))] -
+                    grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, i))];
+  const Point3 d2 = grid.Nodes[static_cast<std::size_t>(grid.NodeId(j, i + 1))] -
+                    grid.Nodes[static_cast<std::size_t>(grid.NodeId(next, i))];
+  const Point3 n = d1.cross(d2);
+  const double length = n.norm();
+  return length > 0.0 ? Point3(n / length) : Point3::Zero();
+}
+
+/// A trial move may turn none of the node's cells by more than this (degrees). Moving along a
+/// smooth surface keeps the cells tangent to it; one that turns further has been carried onto a
+/// fold of the spline surface between noisy traced points (or over a crease), where the mesh
+/// would fold too.
+constexpr double LargestCellTurn = 30.0;
+
+/// Smallest CellMinimumAngle of the (up to four) cells around node (j, i) and, when @p normals
+/// is given, whether any of them has turned by more than LargestCellTurn from it (the cells in
+/// the order visited here).
+double AngleAroundNode(const LeafletGrid& grid,
+                       int j,
+                       int i,
+                       const Point3* normals = nullptr,
+                       bool* turned = nullptr)
+{
+  static const double turnCosine = std::cos(LargestCellTurn * 3.14159265358979323846 / 180.0);
+  double worst = 180.0;
+  int k = 0;
+  for (int dj = -1; dj <= 0; ++dj)
+  {
+    for (int di = -1; di <= 0; ++di)
+    {
+      const int row = i + di;
+      if (row >= 0 && row + 1 < grid.Rows)
+      {
+        const int column = (j + dj + grid.Columns) % grid.Columns;
+        worst = std::min(worst, CellMinimumAngle(grid, column, row));
+        if (normals && turned && CellNormal(grid, column, row).dot(normals[k]) < turnCosine)
+        {
+          *turned = true;
+        }
+        ++k;
+      }
+    }
+  }
+  return worst;
+}
+
+/// The unit normals of the cells around node (j, i), in AngleAroundNode's order.
+void NormalsAroundNode(const LeafletGrid& grid, int j, int i, Point3 normals[4])
+{
+  int k = 0;
+  for (int dj = -1; dj <= 0; ++dj)
+  {
+    for (int di = -1; di <= 0; ++di)
+    {
+      const int row = i + di;
+      if (row >= 0 && row + 1 < grid.Rows)
+      {
+        normals[k++] = CellNormal(grid, (j + dj + grid.Columns) % grid.Columns, row);
+      }
+    }
+  }
+}
+
+}
+
+int RaiseSmallestAngles(LeafletGrid& grid,
+                        std::vector<double>& t,
+                        std::vector<double>& s,
+                        double period,
+                        const SurfaceMap& surface,
+                        const std::vector<char>& active,
+                        double targetAngle,
+                        int sweeps)
 {
   const int columns = grid.Columns;
   const int rows = grid.Rows;
-  if (rows < 3 || columns < 3)
+  auto tAt = [&](int j, int i, int from)
   {
-    return 0;
+    double value = t[static_cast<std::size_t>(grid.NodeId((j % columns + columns) % columns, i))];
+    const double reference = t[static_cast<std::size_t>(grid.NodeId(from, i))];
+    value -= period * std::round((value - reference) / period);
+    return value;
+  };
+  // Trial steps: fractions of the room between the neighbours, in 8 directions.
+  constexpr double Fractions[] = { 0.25, 0.125, 0.0625, 0.03125 };
+  constexpr int Directions[8][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 },  { 0, -1 },
+                                     { 1, 1 }, { 1, -1 }, { -1, 1 }, { -1, -1 } };
+  int moved = 0;
+  std::vector<char> counted(grid.Nodes.size(), 0);
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+  {
+    bool improved = false;
+    for (int j = 0; j < columns; ++j)
+    {
+      for (int i = 0; i < rows; ++i)
+      {
+        const auto id = static_cast<std::size_t>(grid.NodeId(j, i));
+        if (!active[id])
+        {
+          continue;
+        }
+        const bool edgeRow = i == 0 || i == rows - 1; // slides along its own curve only
+        const double tLow = tAt(j - 1, i, j), tHigh = tAt(j + 1, i, j);
+        const double sLow = edgeRow ? s[id] : s[static_cast<std::size_t>(grid.NodeId(j, i - 1))];
+        const double sHigh = edgeRow ? s[id] : s[static_cast<std::size_t>(grid.NodeId(j, i + 1))];
+        double best = AngleAroundNode(grid, j, i);
+        Point3 normals[4];
+        NormalsAroundNode(grid, j, i, normals);
+        if (best >= targetAngle)
+        {
+          continue; // its cells are good enough: it stays
+        }
+        const double t0 = t[id], s0 = s[id];
+        const Point3 p0 = grid.Nodes[id];
+        double bestT = t0, bestS = s0;
+        Point3 bestP = p0;
+        for (double fraction : Fractions)
+        {
+          for (const auto& d : Directions)
+          {
+            if (edgeRow && d[1] != 0)
+            {
+              continue;
+            }
+            // Within the middle 80 % of the room between the neighbours: no cell inverts in
+            // the parameters.
+            const double tTry = std::clamp(t0 + d[0] * fraction * (tHigh - tLow),
+                                           tLow + 0.1 * (tHigh - tLow),
+                                           tHigh - 0.1 * (tHigh - tLow));
+            const double sTry = edgeRow ? s0
+                                        : std::clamp(s0 + d[1] * fraction * (sHigh - sLow),
+                                                     sLow + 0.1 * (sHigh - sLow),
+                                                     sHigh - 0.1 * (sHigh - sLow));
+            const Point3 q = surface(tTry, sTry);
+            if (!q.allFinite())
+            {
+              continue;
+            }
+            grid.Nodes[id] = q;
+            bool turned = false;
+            const double angle = AngleAroundNode(grid, j, i, normals, &turned);
+            if (!turned && angle > best + 1e-9)
+            {
+              best = angle;
+              bestT = tTry;
+              bestS = sTry;
+              bestP = q;
+            }
+          }
+          if (bestT != t0 || bestS != s0)
+          {
+            break; // the largest step that helped
+          }
+        }
+        grid.Nodes[id] = bestP;
+        if (bestT != t0 || bestS != s0)
+        {
+          t[id] = bestT;
+          s[id] = bestS;
+          improved = true;
+          if (!counted[id])
+          {
+            counted[id] = 1;
+            ++moved;
+          }
+        }
+      }
+    }
+    if (!improved)
+    {
+      break;
+    }
   }
-  // Interior nodes within two cells of a poor cell.
-  std::vector<char> active(grid.Nodes.size(), 0);
+  return moved;
+}
+
+std::vector<char> NodesAroundPoorCells(const LeafletGrid& grid, double targetAngle, int* poorCells)
+{
+  std::vector<char> around(grid.Nodes.size(), 0);
   int poor = 0;
-  for (int j = 0; j < columns; ++j)
+  for (int j = 0; j < grid.Columns; ++j)
   {
-    for (int i = 0; i + 1 < rows; ++i)
+    for (int i = 0; i + 1 < grid.Rows; ++i)
     {
       if (CellMinimumAngle(grid, j, i) >= targetAngle)
       {
@@ -69,14 +246,39 @@ int RelaxGrid(LeafletGrid& grid,
         for (int di = -2; di <= 3; ++di)
         {
           const int row = i + di;
-          if (row >= 0 && row <= rows - 1)
+          if (row >= 0 && row < grid.Rows)
           {
-            active[static_cast<std::size_t>(grid.NodeId(((j + dj) % columns + columns) % columns, row))] = 1;
+            const int column = ((j + dj) % grid.Columns + grid.Columns) % grid.Columns;
+            around[static_cast<std::size_t>(grid.NodeId(column, row))] = 1;
           }
         }
       }
     }
   }
+  if (poorCells)
+  {
+    *poorCells = poor;
+  }
+  return around;
+}
+
+int RelaxGrid(LeafletGrid& grid,
+              std::vector<double>& t,
+              std::vector<double>& s,
+              double period,
+              const SurfaceMap& surface,
+              double targetAngle,
+              int sweeps,
+              bool averageFirst)
+{
+  const int columns = grid.Columns;
+  const int rows = grid.Rows;
+  if (rows < 3 || columns < 3)
+  {
+    return 0;
+  }
+  int poor = 0;
+  const std::vector<char> active = NodesAroundPoorCells(grid, targetAngle, &poor);
   if (poor == 0)
   {
     return 0;
@@ -94,7 +296,7 @@ int RelaxGrid(LeafletGrid& grid,
     return value;
   };
   int moved = 0;
-  for (int sweep = 0; sweep < sweeps; ++sweep)
+  for (int sweep = 0; averageFirst && sweep < sweeps; ++sweep)
   {
     for (int j = 0; j < columns; ++j)
     {
@@ -168,6 +370,11 @@ int RelaxGrid(LeafletGrid& grid,
         moved += sweep == 0;
       }
     }
+  }
+  if (WorstCellAngle(grid) < targetAngle)
+  {
+    moved +=
+      RaiseSmallestAngles(grid, t, s, period, surface, active, targetAngle, RaiseSweeps * sweeps);
   }
   if (WorstCellAngle(grid) <= worstBefore)
   {

@@ -466,11 +466,22 @@ bool FitLeafletSurface(const PointCloud& traced,
     if (WorstCellAngle(grid) < RelaxationAngle)
     {
       const LeafletGrid unrelaxed = grid;
+      const std::vector<double> tUnrelaxed = t, fractionUnrelaxed = fraction;
       const double residualBefore = GridResidual(grid, cloud);
       if (RelaxGrid(grid, t, fraction, columns, surface, RelaxationAngle, RelaxationSweeps) > 0 &&
           GridResidual(grid, cloud) > residualBefore + 0.05)
       {
+        // Averaging pulled the facets off a sharp feature: raise the smallest angles alone,
+        // which moves only the nodes that must move, and no farther than they must.
         grid = unrelaxed;
+        t = tUnrelaxed;
+        fraction = fractionUnrelaxed;
+        if (RelaxGrid(
+              grid, t, fraction, columns, surface, RelaxationAngle, RelaxationSweeps, false) > 0 &&
+            GridResidual(grid, cloud) > residualBefore + 0.05)
+        {
+          grid = unrelaxed;
+        }
       }
     }
   }

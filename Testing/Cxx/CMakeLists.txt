@@ -2,6 +2,7 @@
 set(core_tests
   TestCubicSpline
   TestLeafletSurface
+  TestGridRelaxation
   TestAbaqusDeck
   TestChordaeTopology
   TestChordaeBuilder

@@ -49,9 +49,6 @@ const std::map<std::string, std::vector<std::string>> KnownShortfalls = {
   { "c01_closed_36x10", { "folds", "angle" } },
   { "c04_closed_billow_P2_36x12", { "folds", "angle" } },
   { "c02_closed_asym_48x12", { "angle" } },
-  // Their own meshes are already below 15 degrees (see TestValveFamily).
-  { "p02_prolapse_A2_48x12", { "angle" } },
-  { "p03_prolapse_A3_36x12", { "angle" } },
 };
 
 void Expect(const std::string& valve, const std::string& check, bool ok)

@@ -52,13 +52,10 @@ constexpr double ClosedOrifice = 0.5;
 constexpr double ProlapseThreshold = 2.0;
 /// Members that do not reach full pressure, with what limits them; measured and printed (at a
 /// lower iteration cap, to keep the test short), not asserted.
-const std::map<std::string, std::string> KnownShortfalls = {
-  // The 6 mm A2 hump traced with 0.1 mm noise and smoothed 0.3 keeps crumpled cells (minimum
-  // angle 1.8 degrees, two creases of 1.9 rad; TestValveFamily's "quality" shortfall): their
-  // hinges, held to the stiffness of a 15-degree pair (HingeArea), are still 6.6 times the
-  // median, and the first load step does not settle at this soft, crumpled hump.
-  { "p02_prolapse_A2_48x12", "crumpled cells of the noisy A2 hump" },
-};
+/// None at present: every member reaches full pressure (p02, whose noisy A2 hump was meshed with
+/// 1.8-degree cells and stalled in the first load step, closes since the leaflet grid's smallest
+/// angles are raised directly, GridRelaxation.h).
+const std::map<std::string, std::string> KnownShortfalls = {};
 /// Iteration cap of a known shortfall (it stops in the first load step either way).
 constexpr int ShortfallIterations = 4000;
 /// Left out of the default run to keep it near 5 minutes on two busy cores (--all runs them):

@@ -33,10 +33,9 @@ double NoisySmoothing = 0.3;
 /// printed, not asserted; every other check of every member is asserted.
 const std::map<std::string, std::set<std::string>> KnownShortfalls = {
   // A 6 mm, narrow A2 hump traced with 0.1 mm noise: interpolated as traced, the noise folds
-  // the hump's cells; smoothed enough to unfold them, the hump itself is flattened.
-  { "p02_prolapse_A2_48x12", { "quality", "area", "crossing" } },
-  // The A3 hump makes the traced columns cross the rows at ~15 degrees: best cell 13.9 degrees.
-  { "p03_prolapse_A3_36x12", { "quality" } },
+  // the hump's cells; smoothed enough to unfold them, the hump itself is flattened (anterior
+  // area 5.5 % short).
+  { "p02_prolapse_A2_48x12", { "area" } },
   // 0.15 mm noise moves both commissures, by 2.1 and 3.5 degrees: anterior area 3.03 % off.
   { "x02_noisy_fold_36x12", { "area" } },
 };
