@@ -43,12 +43,10 @@ constexpr double MinimumAngle = 15.0;  ///< degrees
 
 /// What these members do not meet yet; measured and printed, not asserted.
 const std::map<std::string, std::vector<std::string>> KnownShortfalls = {
-  // One-sheet closed valves: the commissure angles come from the free-edge tips, about 2
+  // A one-sheet closed valve: the commissure angles come from the free-edge tips, about 2
   // degrees off the annulus commissures, so a column next to a commissure can go to the wrong
   // leaflet and fold.
-  { "c01_closed_36x10", { "folds", "angle" } },
   { "c04_closed_billow_P2_36x12", { "folds", "angle" } },
-  { "c02_closed_asym_48x12", { "angle" } },
 };
 
 void Expect(const std::string& valve, const std::string& check, bool ok)
