@@ -60,22 +60,37 @@ Point3 CellNormal(const LeafletGrid& grid, int j, int i)
   return length > 0.0 ? Point3(n / length) : Point3::Zero();
 }
 
+/// Circumferential parameter of node (j, i) (j taken around the grid), unwrapped to within half
+/// a period of column @p from's on the same row.
+double UnwrappedT(const LeafletGrid& grid,
+                  const std::vector<double>& t,
+                  double period,
+                  int j,
+                  int i,
+                  int from)
+{
+  const int columns = grid.Columns;
+  double value = t[static_cast<std::size_t>(grid.NodeId((j % columns + columns) % columns, i))];
+  const double reference = t[static_cast<std::size_t>(grid.NodeId(from, i))];
+  value -= period * std::round((value - reference) / period);
+  return value;
+}
+
 /// A trial move may turn none of the node's cells by more than this (degrees). Moving along a
 /// smooth surface keeps the cells tangent to it; one that turns further has been carried onto a
 /// fold of the spline surface between noisy traced points (or over a crease), where the mesh
 /// would fold too.
 constexpr double LargestCellTurn = 30.0;
+const double TurnCosine = std::cos(LargestCellTurn * Pi / 180.0);
 
-/// Smallest CellMinimumAngle of the (up to four) cells around node (j, i) and, when @p normals
-/// is given, whether any of them has turned by more than LargestCellTurn from it (the cells in
-/// the order visited here).
+/// Smallest CellMinimumAngle of the (up to four) cells around node (j, i); with @p normals, the
+/// cells' unit normals too (@p count of them).
 double AngleAroundNode(const LeafletGrid& grid,
                        int j,
                        int i,
-                       const Point3* normals = nullptr,
-                       bool* turned = nullptr)
+                       Point3* normals = nullptr,
+                       int* count = nullptr)
 {
-  static const double turnCosine = std::cos(LargestCellTurn * 3.14159265358979323846 / 180.0);
   double worst = 180.0;
   int k = 0;
   for (int dj = -1; dj <= 0; ++dj)
@@ -87,32 +102,19 @@ double AngleAroundNode(const LeafletGrid& grid,
       {
         const int column = (j + dj + grid.Columns) % grid.Columns;
         worst = std::min(worst, CellMinimumAngle(grid, column, row));
-        if (normals && turned && CellNormal(grid, column, row).dot(normals[k]) < turnCosine)
+        if (normals)
         {
-          *turned = true;
+          normals[k] = CellNormal(grid, column, row);
         }
         ++k;
       }
     }
   }
-  return worst;
-}
-
-/// The unit normals of the cells around node (j, i), in AngleAroundNode's order.
-void NormalsAroundNode(const LeafletGrid& grid, int j, int i, Point3 normals[4])
-{
-  int k = 0;
-  for (int dj = -1; dj <= 0; ++dj)
+  if (count)
   {
-    for (int di = -1; di <= 0; ++di)
-    {
-      const int row = i + di;
-      if (row >= 0 && row + 1 < grid.Rows)
-      {
-        normals[k++] = CellNormal(grid, (j + dj + grid.Columns) % grid.Columns, row);
-      }
-    }
+    *count = k;
   }
+  return worst;
 }
 
 }
@@ -128,13 +130,7 @@ int RaiseSmallestAngles(LeafletGrid& grid,
 {
   const int columns = grid.Columns;
   const int rows = grid.Rows;
-  auto tAt = [&](int j, int i, int from)
-  {
-    double value = t[static_cast<std::size_t>(grid.NodeId((j % columns + columns) % columns, i))];
-    const double reference = t[static_cast<std::size_t>(grid.NodeId(from, i))];
-    value -= period * std::round((value - reference) / period);
-    return value;
-  };
+  auto tAt = [&](int j, int i, int from) { return UnwrappedT(grid, t, period, j, i, from); };
   // Trial steps: fractions of the room between the neighbours, in 8 directions.
   constexpr double Fractions[] = { 0.25, 0.125, 0.0625, 0.03125 };
   constexpr int Directions[8][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 },  { 0, -1 },
@@ -158,12 +154,12 @@ int RaiseSmallestAngles(LeafletGrid& grid,
         const double sLow = edgeRow ? s[id] : s[static_cast<std::size_t>(grid.NodeId(j, i - 1))];
         const double sHigh = edgeRow ? s[id] : s[static_cast<std::size_t>(grid.NodeId(j, i + 1))];
         double best = AngleAroundNode(grid, j, i);
-        Point3 normals[4];
-        NormalsAroundNode(grid, j, i, normals);
         if (best >= targetAngle)
         {
           continue; // its cells are good enough: it stays
         }
+        Point3 normals[4];
+        AngleAroundNode(grid, j, i, normals);
         const double t0 = t[id], s0 = s[id];
         const Point3 p0 = grid.Nodes[id];
         double bestT = t0, bestS = s0;
@@ -191,8 +187,14 @@ int RaiseSmallestAngles(LeafletGrid& grid,
               continue;
             }
             grid.Nodes[id] = q;
+            Point3 after[4];
+            int cells = 0;
+            const double angle = AngleAroundNode(grid, j, i, after, &cells);
             bool turned = false;
-            const double angle = AngleAroundNode(grid, j, i, normals, &turned);
+            for (int k = 0; k < cells; ++k)
+            {
+              turned = turned || after[k].dot(normals[k]) < TurnCosine;
+            }
             if (!turned && angle > best + 1e-9)
             {
               best = angle;
@@ -287,14 +289,7 @@ int RelaxGrid(LeafletGrid& grid,
   const std::vector<double> tBefore = t;
   const std::vector<double> sBefore = s;
   const double worstBefore = WorstCellAngle(grid);
-  // Unwrapped circumferential parameter of node (j', i) seen from column j.
-  auto tAt = [&](int j, int i, int from)
-  {
-    double value = t[static_cast<std::size_t>(grid.NodeId((j % columns + columns) % columns, i))];
-    const double reference = t[static_cast<std::size_t>(grid.NodeId(from, i))];
-    value -= period * std::round((value - reference) / period);
-    return value;
-  };
+  auto tAt = [&](int j, int i, int from) { return UnwrappedT(grid, t, period, j, i, from); };
   int moved = 0;
   for (int sweep = 0; averageFirst && sweep < sweeps; ++sweep)
   {
