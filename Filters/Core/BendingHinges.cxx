@@ -168,12 +168,13 @@ void HingeSlots(const std::vector<Hinge>& hinges,
                 const std::vector<Point3>& x,
                 int begin,
                 int end,
+                bool bounds,
                 HingeSlotForces& slots)
 {
   for (int h = begin; h < end; ++h)
   {
     slots.Active[h] =
-      HingeForce(hinges[h], x, true, &slots.Force[4 * h], &slots.Isotropic[4 * h]) ? 1 : 0;
+      HingeForce(hinges[h], x, bounds, &slots.Force[4 * h], &slots.Isotropic[4 * h]) ? 1 : 0;
   }
 }
 } // namespace mitral::closure

@@ -99,13 +99,14 @@ struct HingeSlotForces
   }
 };
 
-/// AddHingeForces (with bounds) for hinges [@p begin, @p end), each into its
+/// AddHingeForces (with bounds when @p bounds) for hinges [@p begin, @p end), each into its
 /// own slots: the nodes' sums in hinge order are AddHingeForces' to the last
 /// bit.
 void HingeSlots(const std::vector<Hinge>& hinges,
                 const std::vector<Point3>& x,
                 int begin,
                 int end,
+                bool bounds,
                 HingeSlotForces& slots);
 } // namespace mitral::closure
 

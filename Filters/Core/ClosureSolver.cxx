@@ -87,6 +87,17 @@ constexpr int ProgressInterval = 64;
 /// SerialInterval, doubled after every probe they win up to
 /// LongestSerialInterval. Both ways give the same numbers to the last bit.
 constexpr long ProbeLength = 16;
+/// The membranes' and hinges' stiffness bounds, and so the fictitious masses
+/// they give, are refreshed every BoundInterval iterations of a step (and at its
+/// first); the chordae's and the contact's, which switch on abruptly (a cable
+/// going taut, a node reaching a face), every iteration. A membrane's bound
+/// changes little over a few iterations, in each of which no node moves more
+/// than MaximumStep. On the valve family's 28 closures and the samples' (and on
+/// the dilated sample's ringed and stitched repairs), 8 leaves the iterations
+/// within +5 % of refreshing every iteration and every measure within the
+/// tolerance's scatter, and takes about 16 % less time (4: 13 %; 16 lets the
+/// 24 mm ring on the dilated sample take 15 % more iterations).
+constexpr int BoundInterval = 8;
 constexpr long ThreadedInterval = 256;
 constexpr long SerialInterval = 1024;
 constexpr long LongestSerialInterval = 8192;
@@ -111,11 +122,17 @@ private:
   void Setup(std::vector<std::string>& warnings);
   /// Residual forces at X (free and held nodes alike), and the stiffness bounds
   /// when asked.
-  void Forces(double pressure, bool contact, bool bounds, std::vector<Point3>* contactForce);
+  /// @p elementBounds false: the membranes' and hinges' bounds of the last
+  /// call that refreshed them, with the chordae's and the contact's anew.
+  void Forces(double pressure,
+              bool contact,
+              bool bounds,
+              std::vector<Point3>* contactForce,
+              bool elementBounds = true);
   /// The membranes' and hinges' forces and bounds on the pool's threads: each
   /// element into its slots, then each node the sum of its slots in element
   /// order (the serial loops' order, so the same numbers).
-  void ThreadedElementForces(double pressure);
+  void ThreadedElementForces(double pressure, bool bounds);
   /// The same, by the serial loops (with the bounds when @p bounds).
   void SerialElementForces(double pressure, bool bounds);
   /// Dynamic relaxation of one step to equilibrium at @p pressure (MPa); @p
@@ -165,6 +182,7 @@ private:
   std::vector<Point3> X;        ///< current positions
   std::vector<Point3> V;        ///< velocities
   NodalForces Nodal;            ///< residual forces and stiffness bounds
+  std::vector<Sym3> ElementBound; ///< the membranes' and hinges' share of Nodal.Bound
   std::vector<Point3> Previous; ///< residual forces of the last iteration
   std::vector<Point3> Normals;  ///< per membrane, current unit normal
 
@@ -353,7 +371,7 @@ void Solver::Setup(std::vector<std::string>& warnings)
   }
 }
 
-void Solver::ThreadedElementForces(double pressure)
+void Solver::ThreadedElementForces(double pressure, bool bounds)
 {
   const bool fung = this->Options.Law == ClosureLaw::Fung;
   const int workers = this->Pool->Size();
@@ -372,10 +390,11 @@ void Solver::ThreadedElementForces(double pressure)
                     this->X,
                     begin,
                     end,
+                    bounds,
                     this->MembraneSlot,
                     this->Normals);
       ShareOf(hinges, worker, workers, begin, end);
-      HingeSlots(this->Hinges, this->X, begin, end, this->HingeSlot);
+      HingeSlots(this->Hinges, this->X, begin, end, bounds, this->HingeSlot);
     });
   this->Pool->Run(
     [&](int worker)
@@ -392,8 +411,11 @@ void Solver::ThreadedElementForces(double pressure)
         {
           const int slot = ms.Slot[k];
           r += this->MembraneSlot.Force[slot];
-          bound.Add(this->MembraneSlot.Block[slot]);
-          bound.AddIsotropic(this->MembraneSlot.Isotropic[slot]);
+          if (bounds)
+          {
+            bound.Add(this->MembraneSlot.Block[slot]);
+            bound.AddIsotropic(this->MembraneSlot.Isotropic[slot]);
+          }
         }
         for (int k = hs.Start[i]; k < hs.Start[i + 1]; ++k)
         {
@@ -401,11 +423,17 @@ void Solver::ThreadedElementForces(double pressure)
           if (this->HingeSlot.Active[slot / 4])
           {
             r += this->HingeSlot.Force[slot];
-            bound.AddIsotropic(this->HingeSlot.Isotropic[slot]);
+            if (bounds)
+            {
+              bound.AddIsotropic(this->HingeSlot.Isotropic[slot]);
+            }
           }
         }
         this->Nodal.R[i] = r;
-        this->Nodal.Bound[i] = bound;
+        if (bounds)
+        {
+          this->Nodal.Bound[i] = bound;
+        }
       }
     });
 }
@@ -428,9 +456,14 @@ void Solver::SerialElementForces(double pressure, bool bounds)
   AddHingeForces(this->Hinges, this->X, this->Nodal);
 }
 
-void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Point3>* contactForce)
+void Solver::Forces(double pressure,
+                    bool contact,
+                    bool bounds,
+                    std::vector<Point3>* contactForce,
+                    bool elementBounds)
 {
-  this->Nodal.Bounds = bounds;
+  const bool fresh = bounds && elementBounds;
+  this->Nodal.Bounds = fresh;
   if (bounds && this->Pool)
   {
     if (this->ElementCalls >= this->ProbeInterval)
@@ -443,11 +476,11 @@ void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Poin
     const auto start = std::chrono::steady_clock::now();
     if (threaded)
     {
-      this->ThreadedElementForces(pressure);
+      this->ThreadedElementForces(pressure, fresh);
     }
     else
     {
-      this->SerialElementForces(pressure, true);
+      this->SerialElementForces(pressure, fresh);
     }
     if (probing)
     {
@@ -472,8 +505,17 @@ void Solver::Forces(double pressure, bool contact, bool bounds, std::vector<Poin
   }
   else
   {
-    this->SerialElementForces(pressure, bounds);
+    this->SerialElementForces(pressure, fresh);
   }
+  if (fresh)
+  {
+    this->ElementBound = this->Nodal.Bound;
+  }
+  else if (bounds)
+  {
+    this->Nodal.Bound = this->ElementBound;
+  }
+  this->Nodal.Bounds = bounds;
   AddCableForces(this->Chordae.Cables, this->X, this->Nodal);
   if (contact)
   {
@@ -527,7 +569,7 @@ bool Solver::Relax(double pressure,
     {
       this->Contact.BuildPairs(this->Membranes, this->X);
     }
-    this->Forces(pressure, contact, true, nullptr);
+    this->Forces(pressure, contact, true, nullptr, it % BoundInterval == 0);
     double norm2 = 0.0, power = 0.0, change = 0.0;
     for (int i : this->FreeNodes)
     {

@@ -80,8 +80,10 @@
  * step solves R(x) = f_pressure + f_contact − f_internal = 0 on the free nodes by
  *   v ← κ v + M⁻¹ R(x) / (1 + c/2),   κ = (1 − c/2) / (1 + c/2),   x ← x + v
  * (central differences at unit pseudo-time step). M is a per-node 3 × 3 fictitious mass,
- * 0.3 × a bound of the current tangent stiffness, rebuilt every iteration (stable while
- * M ≥ K / 4). The Fung membranes' material part is bounded corner by corner along the law's
+ * 0.3 × a bound of the current tangent stiffness (stable while M ≥ K / 4): the chordae's and
+ * the contact's share rebuilt every iteration, as they switch on abruptly, the membranes' and
+ * hinges' every 8th (their bounds change little over a few iterations, and their tangents
+ * cost about a sixth of an iteration). The Fung membranes' material part is bounded corner by corner along the law's
  * own tangent: the energy V W(x), x = (E11, E22, E12), has the stiffness V Gᵀ H G (G the
  * strain's gradient, H the Hessian of W), and by Cauchy–Schwarz the blocks
  * V (Σ_l g_l / g_k) G_kᵀ H G_k (g_k the corner's shape-gradient norm) bound it; they are

@@ -209,7 +209,8 @@ inline void MembraneForce(Membrane& mem,
   const Point3 d2 = x[mem.Node[2]] - x0;
   const Point3 f0 = d1 * mem.Inv[0] + d2 * mem.Inv[2];
   const Point3 f1 = d1 * mem.Inv[1] + d2 * mem.Inv[3];
-  Respond(law, fung, wrinkle, f0.squaredNorm(), f1.squaredNorm(), f0.dot(f1), mem.Wrinkle, r);
+  Respond(
+    law, fung, wrinkle, f0.squaredNorm(), f1.squaredNorm(), f0.dot(f1), mem.Wrinkle, r, bounds);
   const Point3 p0 = f0 * r.S11 + f1 * r.S12;
   const Point3 p1 = f0 * r.S12 + f1 * r.S22;
   const Point3 area2 = d1.cross(d2); // twice the area vector, ventricular normal
@@ -302,6 +303,7 @@ void MembraneSlots(std::vector<Membrane>& membranes,
                    const std::vector<Point3>& x,
                    int begin,
                    int end,
+                   bool bounds,
                    MembraneSlotForces& slots,
                    std::vector<Point3>& normals)
 {
@@ -314,7 +316,7 @@ void MembraneSlots(std::vector<Membrane>& membranes,
                   wrinkle,
                   pressure,
                   x,
-                  true,
+                  bounds,
                   &slots.Force[3 * t],
                   &slots.Block[3 * t],
                   &slots.Isotropic[3 * t],

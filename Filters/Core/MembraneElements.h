@@ -76,7 +76,7 @@ struct MembraneSlotForces
   }
 };
 
-/// AddMembraneForces (with bounds) for membranes [@p begin, @p end), each
+/// AddMembraneForces (with bounds when @p bounds) for membranes [@p begin, @p end), each
 /// into its own slots instead of its nodes: the nodes' sums in membrane order
 /// are AddMembraneForces' to the last bit.
 void MembraneSlots(std::vector<Membrane>& membranes,
@@ -87,6 +87,7 @@ void MembraneSlots(std::vector<Membrane>& membranes,
                    const std::vector<Point3>& x,
                    int begin,
                    int end,
+                   bool bounds,
                    MembraneSlotForces& slots,
                    std::vector<Point3>& normals);
 

@@ -285,7 +285,8 @@ void Respond(const Law& law,
              double c22,
              double c12,
              double cache[2],
-             MembraneResponse& r)
+             MembraneResponse& r,
+             bool tangent)
 {
   r.C11 = c11;
   r.C22 = c22;
@@ -295,7 +296,7 @@ void Respond(const Law& law,
   r.E12 = 0.5 * c12;
   r.State = 0;
   r.CompressionNorm = 0.0;
-  r.HasHessian = fung;
+  r.HasHessian = fung && tangent;
   double lo = 0.0, hi = 0.0, v[2] = { 1.0, 0.0 };
   double relaxed[3] = { 0.0, 0.0, 0.0 }; // E* of a wrinkled Fung membrane
   if (fung)
@@ -308,7 +309,10 @@ void Respond(const Law& law,
     {
       // Taut (G positive semi-definite) or no tension field: the law.
       FungStress(law, r.E11, r.E22, r.E12, g, scale, r.TangentNorm, exponential);
-      FungHessian(law, g, scale, exponential, nullptr, r.Hessian);
+      if (tangent)
+      {
+        FungHessian(law, g, scale, exponential, nullptr, r.Hessian);
+      }
       r.S11 = scale * g[0];
       r.S22 = scale * g[1];
       r.S12 = scale * g[2];
@@ -343,7 +347,10 @@ void Respond(const Law& law,
       cache[0] = v[0];
       cache[1] = v[1];
       FungStress(law, relaxed[0], relaxed[1], relaxed[2], g, scale, r.TangentNorm, exponential);
-      r.TangentNorm = FungHessian(law, g, scale, exponential, v, r.Hessian);
+      if (tangent)
+      {
+        r.TangentNorm = FungHessian(law, g, scale, exponential, v, r.Hessian);
+      }
       // At the optimum G(E*) = γ u uᵀ, u ⊥ w; slack when γ ≤ 0.
       const double gamma = v[1] * v[1] * g[0] + v[0] * v[0] * g[1] - 2.0 * v[0] * v[1] * g[2];
       if (gamma > 0.0)
@@ -357,7 +364,10 @@ void Respond(const Law& law,
     if (r.State == 2)
     {
       FungStress(law, 0.0, 0.0, 0.0, g, scale, r.TangentNorm, exponential);
-      FungHessian(law, g, scale, exponential, nullptr, r.Hessian);
+      if (tangent)
+      {
+        FungHessian(law, g, scale, exponential, nullptr, r.Hessian);
+      }
     }
     const double natural = 1.0 + 2.0 * (v[0] * v[0] * relaxed[0] + v[1] * v[1] * relaxed[1] +
                                         2.0 * v[0] * v[1] * relaxed[2]);

@@ -67,7 +67,9 @@ struct MembraneResponse
 /// small stiffness, ½ k (ln(λ / λ*))² per compressed direction with k = @p
 /// wrinkle × the law's small-strain modulus. @p cache holds the element's last
 /// wrinkle direction (zero when none). @p wrinkle < 0: the law itself, in
-/// compression too.
+/// compression too. @p tangent false: no Hessian (HasHessian false) and the
+/// Fung law's TangentNorm at the strain rather than the wrinkles' (for forces
+/// without stiffness bounds).
 void Respond(const Law& law,
              bool fung,
              double wrinkle,
@@ -75,7 +77,8 @@ void Respond(const Law& law,
              double c22,
              double c12,
              double cache[2],
-             MembraneResponse& r);
+             MembraneResponse& r,
+             bool tangent = true);
 
 /// The largest principal Cauchy stress F S Fᵀ of incompressible tissue (the
 /// eigenvalues of S C) and the largest principal Green–Lagrange strain of a

@@ -3,7 +3,8 @@
 // closed forms, the tension field (a wrinkled membrane in pure tension along the wrinkles, its
 // direction the one of least energy; a slack one carrying nothing), the wrinkle penalty's
 // sign, the wrinkled membrane's tangent bound against its finite-difference stiffness, and the
-// principal Cauchy stress of incompressible tissue.
+// principal Cauchy stress of incompressible tissue; without the tangent (forces only) the same
+// stress.
 #include "TestHarness.h"
 
 #include "DeckOptions.h"
@@ -233,6 +234,37 @@ void TestYeohUniaxial()
   const MembraneResponse law = At(l, false, -1.0, c11, 0.8 * c22, 0.0);
   CHECK(law.S22 < 0.0);
 }
+
+/// Forces without stiffness bounds ask for no tangent: the same stress, state and wrinkle
+/// direction to the last bit, taut, wrinkled and slack, and no Hessian.
+void TestWithoutTangent()
+{
+  const double strains[4][3] = {
+    { 1.1, 1.05, 0.02 }, { 1.2, 0.9, 0.05 }, { 0.9, 1.15, -0.08 }, { 0.95 * 0.95, 0.9 * 0.9, 0.01 }
+  };
+  for (bool fung : { true, false })
+  {
+    const Law l = fung ? Fung() : Yeoh();
+    for (const auto& c : strains)
+    {
+      for (double wrinkle : { -1.0, 0.05 })
+      {
+        MembraneResponse with{}, without{};
+        double cacheWith[2] = { 0.0, 0.0 }, cacheWithout[2] = { 0.0, 0.0 };
+        Respond(l, fung, wrinkle, c[0], c[1], c[2], cacheWith, with, true);
+        Respond(l, fung, wrinkle, c[0], c[1], c[2], cacheWithout, without, false);
+        CHECK(with.State == without.State);
+        CHECK_NEAR(with.S11, without.S11, 0.0);
+        CHECK_NEAR(with.S22, without.S22, 0.0);
+        CHECK_NEAR(with.S12, without.S12, 0.0);
+        CHECK_NEAR(cacheWith[0], cacheWithout[0], 0.0);
+        CHECK_NEAR(cacheWith[1], cacheWithout[1], 0.0);
+        CHECK(with.HasHessian == fung);
+        CHECK(!without.HasHessian);
+      }
+    }
+  }
+}
 }
 
 int main()
@@ -243,5 +275,6 @@ int main()
   TestWrinkledTangentBound();
   TestSlack();
   TestYeohUniaxial();
+  TestWithoutTangent();
   return mitraltest::Finish("TestMembraneMaterial");
 }
