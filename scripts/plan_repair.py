@@ -493,13 +493,30 @@ def write_state_script(top, path):
     return path
 
 
+def queue_drained(folder):
+    """Whether every candidate of the complete queue in @p folder has been claimed: from then on
+    a worker that finds nothing to claim leaves its core idle until the last closure ends."""
+    try:
+        queue = read_json(os.path.join(folder, "queue.json"))
+    except (OSError, ValueError):
+        return False
+    claims = os.path.join(folder, "claims")
+    return queue["complete"] and all(os.path.exists(os.path.join(claims, n + ".claim"))
+                                     for n in queue["names"])
+
+
 def state_main(folder):
-    """The state writer: imports paraview.simple while the candidates close, then runs the
-    state script the plan leaves in @p folder/state.json."""
+    """The state writer: imports paraview.simple once the last candidates are being closed (on
+    the core the first idle worker leaves, not one a closure needs), then runs the state script
+    the plan leaves in @p folder/state.json."""
     parent = os.getppid()
     end_with_parent()
-    import paraview.simple  # noqa: F401  (the slow part, overlapped with the closures)
     request = os.path.join(folder, "state.json")
+    while not queue_drained(folder) and not os.path.exists(request):
+        if os.getppid() != parent:
+            return 1
+        time.sleep(5 * POLL)
+    import paraview.simple  # noqa: F401  (the slow part, overlapped with the last closures)
     if not wait_for_file(request, parent):
         return 1
     script, pvsm = read_json(request)
@@ -595,6 +612,10 @@ def plan(source, out, workers=2, resolution=(120, 15), plot=True, state=True, lo
                         not read_json(os.path.join(folder, "queue.json"))["complete"])
 
         work(filters, folder, valve, out, load_steps, alive=helpers_left, progress=report, log=log)
+        if plot:  # while the helpers close their last candidates, on this idle core
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot  # noqa: F401
         rows = collect(folder, helpers)
         for helper in helpers:
             helper.wait(timeout=60)
