@@ -396,10 +396,19 @@ def run_name(args, rank, ranks, comm):
     return "process-%d-%d" % (time.time_ns(), os.getpid())
 
 
+def claim_path(folder, key):
+    return os.path.join(folder, key + ".claim")
+
+
+def claimed(folder, key):
+    """Whether some process has claimed @p key in @p folder."""
+    return os.path.exists(claim_path(folder, key))
+
+
 def claim(folder, key):
     """True for the one process that creates @p key's claim file."""
     try:
-        handle = os.open(os.path.join(folder, key + ".claim"), os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+        handle = os.open(claim_path(folder, key), os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
     except FileExistsError:
         return False
     os.write(handle, ("%s %d\n" % (socket.gethostname(), os.getpid())).encode())

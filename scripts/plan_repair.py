@@ -501,8 +501,7 @@ def queue_drained(folder):
     except (OSError, ValueError):
         return False
     claims = os.path.join(folder, "claims")
-    return queue["complete"] and all(os.path.exists(os.path.join(claims, n + ".claim"))
-                                     for n in queue["names"])
+    return queue["complete"] and all(cohort.claimed(claims, n) for n in queue["names"])
 
 
 def state_main(folder):

@@ -83,10 +83,10 @@
  * 0.3 × a bound of the current tangent stiffness (stable while M ≥ K / 4): the chordae's and
  * the contact's share rebuilt every iteration, as they switch on abruptly, the membranes' and
  * hinges' every 8th (their bounds change little over a few iterations, and their tangents
- * cost about a sixth of an iteration). The Fung membranes' material part is bounded corner by corner along the law's
- * own tangent: the energy V W(x), x = (E11, E22, E12), has the stiffness V Gᵀ H G (G the
- * strain's gradient, H the Hessian of W), and by Cauchy–Schwarz the blocks
- * V (Σ_l g_l / g_k) G_kᵀ H G_k (g_k the corner's shape-gradient norm) bound it; they are
+ * cost about a sixth of an iteration). The Fung membranes' material part is bounded corner
+ * by corner along the law's own tangent: the energy V W(x), x = (E11, E22, E12), has the
+ * stiffness V Gᵀ H G (G the strain's gradient, H the Hessian of W), and by Cauchy–Schwarz
+ * the blocks V (Σ_l g_l / g_k) G_kᵀ H G_k (g_k the corner's shape-gradient norm) bound it; they are
  * doubled, for the stiffening within one iteration. For a wrinkled membrane H is the Schur
  * complement that relaxing along the wrinkles leaves (its stiffness along the wrinkles is
  * taken up by them). So a membrane stiff in one direction only (uniaxial tension, a sheared
