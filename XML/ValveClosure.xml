@@ -106,8 +106,9 @@
         number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="100"/>
         <Documentation>
-          Scale of the contact penalty stiffness (1 = the default); larger keeps the leaflets
-          closer to exactly one thickness apart at the cost of more iterations.
+          Scale of the contact penalty stiffness (1 = the default), which follows the pressure of
+          each load step; larger keeps the leaflets closer to exactly one thickness apart at the
+          cost of more iterations.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="BendingStiffness" command="SetBendingStiffness"

@@ -198,7 +198,7 @@ private:
   double ProbeSeconds[2] = { 0.0, 0.0 }; ///< serial, threaded
 
   bool ContactModel = false;
-  double ContactModulus = 0.0; ///< k_c (MPa / mm)
+  double ContactModulus = 0.0; ///< k_c at the peak pressure (MPa / mm)
   bool AbortRequested = false;
   bool Stagnated = false;            ///< the last Relax stopped for want of progress
   int Stagnation = StagnationWindow; ///< the stop's window (iterations, even), from the free nodes
@@ -837,6 +837,10 @@ void Solver::Run(ClosureResult& result, const std::function<bool(double)>& progr
       break;
     }
     const double pressure = peak * step / steps;
+    // The penalty follows the load: the pressure presses the leaflets the same fraction of h
+    // into each other at every step. The peak's penalty under the first steps' pressure made
+    // the coapting nodes heavy (their masses bound it) and slowed the leaflets swinging shut.
+    this->Contact.SetModulus(this->ContactModulus * step / steps);
     if (step >= PredictorStart)
     {
       // Predictor: the last increment once more, unless it is far out of

@@ -59,9 +59,9 @@
  * over an edge or a corner g = |x − c|, along x − c. The force k_c a_i δ (1 + (δ / δ₀)²),
  * δ = h − g > 0, acts on the node and, by the barycentric weights of c, against the triangle's
  * corners; a_i is the node's share of the reference leaflet area, k_c = ContactStiffness ·
- * p_peak / h, δ₀ = 0.05 h (PenaltyStiffeningDepth): about linear where the pressure alone
- * presses (δ ≈ 2 % of h at the peak), and bounded where chordae pinch a free edge into the
- * other leaflet with many times the pressure's force.
+ * p / h with p the load step's pressure, δ₀ = 0.05 h (PenaltyStiffeningDepth): about linear
+ * where the pressure alone presses (δ ≈ 2 % of h at every step), and bounded where chordae
+ * pinch a free edge into the other leaflet with many times the pressure's force.
  * A gap below −h/2 (no penalty gets there) means the node came round a fold or the face turned
  * over: σ flips. Candidate pairs come from a uniform grid of cell 2 h, rebuilt when a node has
  * moved h / 2 (a Verlet list); a node never meets a triangle with a corner within 2 h of it, or
@@ -186,10 +186,10 @@ struct ClosureOptions
   /// anterior leaflets, 0.06–0.09 MPa (Krishnamurthy et al., J Biomech 2009;42:1909), where M
   /// is the Fung law's at zero strain (0.75 MPa): a bent leaflet's fibres are still crimped.
   double BendingStiffness = 0.1;
-  /// Contact penalty as a multiple of PeakPressure / h: with the default 50 a contact pressure
-  /// equal to PeakPressure costs a penetration of at most 2 % of h (each surface pushes on the
-  /// other, so about half that); the penalty stiffens beyond that (see Contact above). 0
-  /// switches contact off.
+  /// Contact penalty as a multiple of p / h, p the pressure of the load step: with the default
+  /// 50 a contact pressure equal to p costs a penetration of at most 2 % of h (each surface
+  /// pushes on the other, so about half that); the penalty stiffens beyond that (see Contact
+  /// above). 0 switches contact off.
   double ContactStiffness = 50.0;
   /// Threads of the membrane and hinge loops. 0 (the default): the environment variable
   /// MITRALKIT_THREADS when it is a positive integer, else every core, at most one per 1000

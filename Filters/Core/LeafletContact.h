@@ -71,6 +71,8 @@ public:
   /// Threads for the pair search (null: serial). The pairs do not depend on it: each worker
   /// scans its share of the triangles and the pairs are sorted as one list.
   void UsePool(WorkerPool* pool) { this->Pool = pool; }
+  /// The penalty modulus k_c (MPa / mm) from now on.
+  void SetModulus(double modulus) { this->Modulus = modulus; }
   bool HasPairs() const { return this->PairsValid; }
   void Invalidate() { this->PairsValid = false; }
 

@@ -918,9 +918,19 @@ void TestBadInput()
       CHECK(w.find("already intersect") == std::string::npos);
     }
   }
-  // Abort from the progress callback: the states so far are kept and valid.
+  // Abort from the progress callback, halfway through the calls a whole solve makes: the
+  // states so far are kept and valid.
   {
     const Funnel f = MakeFunnel(true);
+    int whole = 0;
+    SolveClosure(f.Model,
+                 o,
+                 [&](double)
+                 {
+                   ++whole;
+                   return true;
+                 });
+    CHECK(whole > 4);
     int calls = 0;
     double last = -1.0;
     bool monotone = true;
@@ -931,7 +941,7 @@ void TestBadInput()
                                            monotone =
                                              monotone && fraction >= last && fraction <= 1.0;
                                            last = fraction;
-                                           return ++calls < 40;
+                                           return ++calls < whole / 2;
                                          });
     std::cout << "aborted after " << calls << " progress calls at " << last << ": "
               << r.States.size() << " states, pressure " << r.PressureReached << " mmHg\n";
