@@ -11,7 +11,8 @@ set(classes
   vtkValveClosure
   vtkEdgeToEdgeRepair
   vtkAnnuloplasty
-  vtkChordaeEdit)
+  vtkChordaeEdit
+  vtkScallopClefts)
 
 vtk_module_add_module(MitralKit::Filters
   CLASSES ${classes}

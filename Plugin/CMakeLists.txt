@@ -17,6 +17,7 @@ paraview_add_plugin(MitralKit
     "${MITRALKIT_XML_DIR}/EdgeToEdgeRepair.xml"
     "${MITRALKIT_XML_DIR}/Annuloplasty.xml"
     "${MITRALKIT_XML_DIR}/ChordaeEdit.xml"
+    "${MITRALKIT_XML_DIR}/ScallopClefts.xml"
     "${MITRALKIT_XML_DIR}/PlanRepair.xml")
 
 # Plan Repair (XML/PlanRepair.xml) runs scripts/plan_repair.py, with the cohort.py it builds on,

@@ -183,6 +183,17 @@ def neochordae(filters, messages, match):
     return edit
 
 
+@procedure(r"clefts(?:-(0\.\d+))?", "valve", ("ScallopClefts",),
+           "clefts, clefts-<fraction>: the indentations between P1, P2 and P3 cut from the free "
+           "edge to half (or that fraction of) the leaflet height; chain it before rupture-P2")
+def clefts(filters, messages, match):
+    name = match.group(0)
+    cut = new_filter(filters, messages, "ScallopClefts", name)
+    if match.group(1):
+        set_property(cut, name, "CleftDepth", float(match.group(1)))
+    return cut
+
+
 @procedure("rupture-" + SEGMENT_PATTERN, "valve", ("ChordaeEdit",),
            "rupture-<segment>: the chordae of the segment cut (a flail scallop)")
 def rupture(filters, messages, match):

@@ -14,6 +14,7 @@ add_library(MitralKitCore STATIC
   ChordaeTopology.cxx
   ChordaeBuilder.cxx
   ChordaeEditing.cxx
+  ScallopClefts.cxx
   ShellTopology.cxx
   BoxGrid.cxx
   SurfaceCut.cxx

@@ -25,7 +25,8 @@ set(core_tests
   TestShellTopology
   TestBoxGrid
   TestDeckModelBuilder
-  TestSurfaceCut)
+  TestSurfaceCut
+  TestScallopClefts)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)
@@ -124,6 +125,13 @@ target_link_libraries(TestChordaeEditFilter PRIVATE MitralKit::Filters MitralKit
 add_test(NAME filters.TestChordaeEditFilter
   COMMAND TestChordaeEditFilter "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
 set_tests_properties(filters.TestChordaeEditFilter PROPERTIES FIXTURES_REQUIRED valve_family)
+# ScallopClefts on the normal sample, with chordae before and after, both decks, and the family.
+add_executable(TestScallopCleftsFilter TestScallopCleftsFilter.cxx)
+target_link_libraries(TestScallopCleftsFilter PRIVATE MitralKit::Filters MitralKit::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::nlohmannjson)
+add_test(NAME filters.TestScallopCleftsFilter
+  COMMAND TestScallopCleftsFilter "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
+set_tests_properties(filters.TestScallopCleftsFilter PROPERTIES FIXTURES_REQUIRED valve_family)
 # ValveClosure at its defaults on the valve family (23 of its 28 members; --all for every one):
 # full pressure, finite, no penetration, the closed members coapt without an orifice.
 add_executable(TestValveClosureFamily TestValveClosureFamily.cxx)

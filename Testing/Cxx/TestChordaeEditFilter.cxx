@@ -12,6 +12,7 @@
 #include "vtkChordaeEdit.h"
 #include "vtkChordaeGenerator.h"
 #include "vtkPointCloudToLeaflet.h"
+#include "vtkScallopClefts.h"
 #include "vtkValveClosure.h"
 
 #include "vtkCellData.h"
@@ -633,6 +634,40 @@ int main(int argc, char* argv[])
             << ": cutting the P2 chordae of a valve without prolapse gives ProlapseHeightP2 > 2 mm\n"
             << (flails && heldBack ? "holds" : "KNOWN SHORTFALL")
             << ": neochordae bring a flail P2 back below 2 mm\n";
+
+  // With the posterior scallops separated by clefts to half the leaflet's height
+  // (ScallopClefts), the cut lets P2 fold back into the atrium on its own: a regurgitant
+  // orifice opens where the continuous leaflet stayed closed, and neochordae close most of it.
+  vtkNew<vtkScallopClefts> clefts;
+  clefts->SetInputData(valve);
+  clefts->Update();
+  auto cleft = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  cleft->ShallowCopy(clefts->GetOutput());
+  CHECK(FieldValue(cleft, "CleftCount") == 2.0);
+  const Closed cleftIntact = Close(cleft, p2FreeEdge);
+  const Closed cleftFlail = Close(Edit(cleft, CutP2), p2FreeEdge);
+  const Closed cleftRepaired = Close(Edit(cleft, neochordae(0.0)), p2FreeEdge);
+  for (const auto& [name, closed] :
+       { std::make_pair("intact", &cleftIntact),
+         std::make_pair("P2 chordae cut", &cleftFlail),
+         std::make_pair("4 neochordae, automatic length", &cleftRepaired) })
+  {
+    std::cout << "normal valve with scallop clefts, " << name << ": ProlapseHeightP2 "
+              << value(*closed, "ProlapseHeightP2") << " mm, FreeEdgeHeight "
+              << value(*closed, "FreeEdgeHeight") << " mm, orifice "
+              << value(*closed, "RegurgitantOrificeArea") << " mm2, "
+              << value(*closed, "PressureReached") << " mmHg\n";
+    CHECK(value(*closed, "Converged") == 1.0 && value(*closed, "PressureReached") == 120.0);
+  }
+  const double flailOrifice = value(cleftFlail, "RegurgitantOrificeArea");
+  CHECK(value(flail, "RegurgitantOrificeArea") < 2.0);
+  CHECK(value(cleftIntact, "RegurgitantOrificeArea") < 5.0);
+  CHECK(flailOrifice > 10.0);
+  CHECK(value(cleftRepaired, "RegurgitantOrificeArea") < 0.25 * flailOrifice);
+  const bool cleftFlails = value(cleftFlail, "ProlapseHeightP2") > 2.0;
+  std::cout << (cleftFlails ? "holds" : "KNOWN SHORTFALL")
+            << ": with scallop clefts, cutting the P2 chordae gives ProlapseHeightP2 > 2 mm (the"
+               " scallop folds back onto its own atrial side, near the annulus)\n";
 
   // Bad input: an error naming the problem, and an empty output.
   mitraltest::MessageCatcher* catcher = mitraltest::MessageCatcher::New();
