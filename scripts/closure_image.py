@@ -98,4 +98,5 @@ def main():
             rows["ProlapseHeightP2"]))
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -23,4 +23,10 @@ xvfb-run -a -s "-screen 0 1600x1000x24" sh "$root/Testing/Python/gui_session.sh"
 xvfb-run -a -s "-screen 0 1280x1024x24" pvbatch "$root/scripts/demo.py" \
   --case "$root/Data/p2_prolapse.csv" --out "$work/demo" > /dev/null
 cp "$work/demo/valve_segments.png" "$work/demo/repaired_valve.png" "$work/demo/von_mises.png" "$images/"
+# The repairs' pictures, each drawn by its own script.
+plugin="$plugin_dir/MitralKit.so"
+xvfb-run -a -s "-screen 0 1600x800x24" pvbatch "$root/scripts/closure_image.py" \
+  --plugin "$plugin" --out "$images/closure.png"
+xvfb-run -a -s "-screen 0 1800x600x24" pvbatch "$root/scripts/clefts_image.py" \
+  --plugin "$plugin" --out "$images/scallop_clefts.png"
 echo "pictures written to $images"
