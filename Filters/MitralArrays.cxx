@@ -348,6 +348,10 @@ std::vector<ValveMeasure> RepairMeasures(vtkDataObject* mesh)
     { "NeochordLength", "mm" },
     { "NeochordDiameter", "mm" },
     { "NeochordModulus", "MPa" },
+    { "CleftCount", "" },
+    { "CleftLength", "mm" },
+    { "CleftDepth", "" },
+    { "CleftNodeCount", "" },
   };
   std::vector<ValveMeasure> rows;
   vtkFieldData* field = mesh ? mesh->GetFieldData() : nullptr;

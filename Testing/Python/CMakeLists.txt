@@ -180,7 +180,7 @@ set_tests_properties(mpi.CohortQueue2Ranks PROPERTIES FIXTURES_REQUIRED cohort_q
 set(repair_decks "")
 foreach(valve n02_dshape_24x8 a03_asym_70_285_30x10 x01_noisy_jitter_36x10 c03_closed_posed_40x10 traced_normal)
   foreach(procedure ring-auto ring-28 edge-to-edge-A2P2 neochordae-P2 rupture-P2 quadrangular-P2+ring-auto
-                    rupture-P2+neochordae-P2+ring-auto)
+                    rupture-P2+neochordae-P2+ring-auto clefts+rupture-P2)
     list(APPEND repair_decks "${cohort_queue}/repairs/${valve}_${procedure}.inp"
                              "${cohort_queue}/repairs_calculix/${valve}_${procedure}.inp")
   endforeach()

@@ -32,7 +32,7 @@ BAD = {"bad_empty": "is an empty file",
 REPAIRS = {"ring-auto": "Annuloplasty", "ring-28": "Annuloplasty",
           "edge-to-edge-A2P2": "EdgeToEdgeRepair", "neochordae-P2": "ChordaeEdit",
           "rupture-P2": "ChordaeEdit", "quadrangular-P2+ring-auto": "Annuloplasty",
-          "rupture-P2+neochordae-P2+ring-auto": "ChordaeEdit"}
+          "rupture-P2+neochordae-P2+ring-auto": "ChordaeEdit", "clefts+rupture-P2": "ScallopClefts"}
 
 
 def write_cloud(path, points):
@@ -190,6 +190,9 @@ def main():
         check(float(row["NeochordCount"]) >= 1 and float(row["RingSize"]) >= 24,
               "%s: rupture, neochordae and ring: %s neochordae, ring %s" % (
                   valve, row["NeochordCount"], row["RingSize"]))
+        row = rows[(valve, "clefts+rupture-P2")]  # two clefts, in ValveMetrics' row
+        check(float(row["CleftCount"]) == 2 and float(row["CleftLength"]) > 0,
+              "%s: clefts: %s clefts, %s mm" % (valve, row["CleftCount"], row["CleftLength"]))
     print("%d repair cases done on %d valves" % (len(REPAIRS) * len(good), len(good)))
     # The same in the CalculiX dialect: both dialects' decks of every repair are then read back
     # by meshio (decks.AllReadByMeshio).
