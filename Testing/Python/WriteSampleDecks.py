@@ -35,7 +35,11 @@ def main():
     # And a flail P2: its chordae cut (ChordaeEdit).
     SaveData(os.path.join(out, "normal_valve_rupture_p2.inp"),
              proxy=ChordaeEdit(Input=valve, CutChordae=1, Segment="P2"), Dialect="CalculiX")
-    print("wrote the CalculiX decks of normal_valve with an edge-to-edge stitch and a flail P2")
+    # And the posterior scallops separated by clefts to half the leaflet height (ScallopClefts).
+    SaveData(os.path.join(out, "normal_valve_clefts.inp"),
+             proxy=ScallopClefts(Input=valve, CleftDepth=0.5), Dialect="CalculiX")
+    print("wrote the CalculiX decks of normal_valve with an edge-to-edge stitch, a flail P2 and "
+          "scallop clefts")
 
 
 mitraltest.run(main)
