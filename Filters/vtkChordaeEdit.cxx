@@ -6,6 +6,7 @@
 #include "ChordaeEditing.h"
 #include "MitralArrays.h"
 #include "MitralDeckModel.h"
+#include "MitralParallel.h"
 #include "SystolicChordLength.h"
 
 #include "vtkCellData.h"
@@ -136,7 +137,10 @@ int vtkChordaeEdit::RequestData(vtkInformation*,
   output->Initialize();
   if (!input || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro(<< "Cannot edit the chordae: the input valve is empty.");
+    if (!mitral::RunsInParallel()) // an empty piece on the other ranks is normal
+    {
+      vtkErrorMacro(<< "Cannot edit the chordae: the input valve is empty.");
+    }
     return 1;
   }
   mitral::ChordaeEditOptions options;

@@ -3,6 +3,7 @@
 
 #include "MeshTransfer.h"
 #include "MitralArrays.h"
+#include "MitralParallel.h"
 #include "ScallopClefts.h"
 
 #include "vtkCellData.h"
@@ -37,7 +38,10 @@ int vtkScallopClefts::RequestData(vtkInformation*,
   output->Initialize();
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
-    vtkErrorMacro(<< "Cannot cut the scallop clefts: the input leaflet is empty.");
+    if (!mitral::RunsInParallel()) // an empty piece on the other ranks is normal
+    {
+      vtkErrorMacro(<< "Cannot cut the scallop clefts: the input leaflet is empty.");
+    }
     return 1;
   }
   mitral::CleftMesh mesh;
