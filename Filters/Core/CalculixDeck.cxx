@@ -51,6 +51,10 @@ void WriteSectionsAndMaterials(std::ostream& out,
   std::vector<std::string> written;
   for (const Section& section : plan.Sections)
   {
+    if (section.Role == SectionRole::Neochordae)
+    {
+      continue; // cables, WriteNeochordCables
+    }
     const bool leaflet = IsLeafletRole(section.Role);
     if (std::find(written.begin(), written.end(), section.Material) == written.end())
     {
@@ -117,15 +121,13 @@ std::vector<int> FreeLeafletNodes(const FEModel& model, const DeckPlan& plan)
   return std::vector<int>(free.begin(), free.end());
 }
 
-void WriteSprings(std::ostream& out,
-                  const FEModel& model,
-                  const DeckPlan& plan,
-                  const DeckOptions& o)
+/// Writes the stabilising springs; returns the last element id used.
+int WriteSprings(std::ostream& out, const FEModel& model, const DeckPlan& plan, const DeckOptions& o)
 {
   const std::vector<int> nodes = FreeLeafletNodes(model, plan);
   if (o.CalculixLeafletSpring <= 0.0 || nodes.empty())
   {
-    return;
+    return model.GetNumberOfElements();
   }
   out << "** Stabilising springs: each free leaflet node is tied to the ground by a spring of\n"
       << "** " << Number(o.CalculixLeafletSpring) << " N/mm per direction, the static stand-in "
@@ -146,6 +148,117 @@ void WriteSprings(std::ostream& out,
         << dof << "\n"
         << Number(o.CalculixLeafletSpring) << "\n";
   }
+  return id;
+}
+
+/// The neochordae as cables: each chain of NEOCHORDAE elements between two nodes that other
+/// elements or the papillary sets also use (its tip and its free-edge node) becomes one
+/// SPRINGA between them, tension-only, slack until the ends are the chain's length L apart and
+/// then of stiffness E A / L. The chain's elements are left out of the deck (WriteElements)
+/// and its interior nodes, which no element then uses, are held. A slack suture laid on its
+/// arc as a chain of beams could only be straightened by ccx in tiny increments (7 % of the
+/// pressure in 4 minutes on the normal valve's P2 neochordae; as cables, all of it). Ids follow
+/// @p lastId. Returns the interior nodes (0-based) to hold.
+std::vector<int> WriteNeochordCables(std::ostream& out,
+                                     const FEModel& model,
+                                     const DeckPlan& plan,
+                                     const DeckOptions& o,
+                                     int lastId)
+{
+  const auto section = std::find_if(plan.Sections.begin(),
+                                    plan.Sections.end(),
+                                    [](const Section& s) { return s.Role == SectionRole::Neochordae; });
+  if (section == plan.Sections.end())
+  {
+    return {};
+  }
+  const std::set<int> members(section->Elements.begin(), section->Elements.end());
+  std::vector<int> uses(static_cast<std::size_t>(model.GetNumberOfNodes()), 0);
+  std::vector<char> anchor(uses.size(), 0);
+  std::vector<std::vector<int>> elementsOf(uses.size());
+  for (int e = 0; e < model.GetNumberOfElements(); ++e)
+  {
+    for (int k = model.Offsets[e]; k < model.Offsets[e + 1]; ++k)
+    {
+      const std::size_t n = static_cast<std::size_t>(model.Connectivity[k]);
+      if (members.count(e))
+      {
+        elementsOf[n].push_back(e);
+      }
+      else
+      {
+        anchor[n] = 1;
+      }
+    }
+  }
+  for (const NamedIdSet& set : model.NodeSets)
+  {
+    if (std::find(plan.PapillarySets.begin(), plan.PapillarySets.end(), set.first) !=
+        plan.PapillarySets.end())
+    {
+      for (int n : set.second)
+      {
+        anchor[static_cast<std::size_t>(n)] = 1;
+      }
+    }
+  }
+  const ChordaeMaterial suture = ChordaeFor(o, SectionRole::Neochordae, model);
+  std::set<int> walked;
+  std::vector<int> interior;
+  std::vector<std::string> laws;
+  for (int start = 0; start < model.GetNumberOfNodes(); ++start)
+  {
+    if (!anchor[static_cast<std::size_t>(start)])
+    {
+      continue;
+    }
+    for (int first : elementsOf[static_cast<std::size_t>(start)])
+    {
+      if (walked.count(first))
+      {
+        continue;
+      }
+      // Walk the chain from this anchor to the next.
+      int node = start, element = first;
+      double length = 0.0;
+      while (true)
+      {
+        walked.insert(element);
+        const int a = model.Connectivity[model.Offsets[element]];
+        const int b = model.Connectivity[model.Offsets[element] + 1];
+        const int next = a == node ? b : a;
+        length += (model.Nodes[next] - model.Nodes[node]).norm();
+        node = next;
+        const std::vector<int>& around = elementsOf[static_cast<std::size_t>(node)];
+        if (anchor[static_cast<std::size_t>(node)] || around.size() != 2)
+        {
+          break;
+        }
+        interior.push_back(node);
+        element = around[0] == element ? around[1] : around[0];
+      }
+      const double distance = (model.Nodes[node] - model.Nodes[start]).norm();
+      const double slack = length - distance;
+      const double stiffness = suture.YoungsModulus * suture.Area / length;
+      const int id = ++lastId;
+      out << "*ELEMENT, TYPE=SPRINGA, ELSET=NEOCHORD_CABLE_" << id << "\n"
+          << id << ", " << start + 1 << ", " << node + 1 << "\n";
+      laws.push_back("*SPRING, ELSET=NEOCHORD_CABLE_" + std::to_string(id) + ", NONLINEAR\n" +
+                     Numbers({ 0.0, std::min(slack, 0.0) - length }) + "\n" +
+                     Numbers({ 0.0, slack }) + "\n" +
+                     Numbers({ stiffness * length, slack + length }) + "\n");
+    }
+  }
+  out << "** Neochordae: force against the change of the ends' distance, zero while the suture is\n"
+      << "** slack (by its length L less that distance), then E A / L (E = "
+      << Number(suture.YoungsModulus) << " MPa, A = " << Number(suture.Area) << " mm2).\n";
+  for (const std::string& law : laws)
+  {
+    out << law;
+  }
+  std::sort(interior.begin(), interior.end());
+  interior.erase(std::unique(interior.begin(), interior.end()), interior.end());
+  return interior;
 }
 
 /// A static NLGEOM step of unit time: loads ramp linearly over it (CalculiX's default).
@@ -207,10 +320,19 @@ void WriteCalculixBody(std::ostream& out,
   out << "** CalculiX 2.20 has no Fung law, no anisotropic hyperelasticity and no general\n"
       << "** contact: isotropic leaflets, no contact, static NLGEOM steps.\n";
   WriteSectionsAndMaterials(out, model, plan, o);
-  WriteSprings(out, model, plan, o);
+  const std::vector<int> sutureInterior =
+    WriteNeochordCables(out, model, plan, o, WriteSprings(out, model, plan, o));
   out << "** Papillary tips are held in rotation too: a free tip joining dozens of chordae\n"
       << "** beams becomes one large rotating knot, which doubles the run time.\n";
   WriteSupports(out, plan, LastFixedDof(o.Fixity), 6);
+  if (!sutureInterior.empty())
+  {
+    out << "** The neochordae's interior nodes, on no element of this deck, are held.\n";
+    for (int n : sutureInterior)
+    {
+      out << n + 1 << ", 1, 6\n";
+    }
+  }
   const std::vector<int>* freeEdge = FEModel::FindSet(model.NodeSets, "FREE_EDGE");
   const bool printFreeEdge = freeEdge && !freeEdge->empty();
   // Each repair in a static step of its own (linear ramp) at zero pressure; the earlier ones

@@ -3,6 +3,8 @@
 // heading, nodes, elements, sets and boundary conditions.
 #include "DeckSections.h"
 
+#include <iterator>
+
 #include "AbaqusDeck.h"
 
 #include <algorithm>
@@ -335,6 +337,18 @@ void WriteNodes(std::ostream& out, const FEModel& model)
   }
 }
 
+std::vector<int> OmittedElements(const DeckPlan& plan, const ElementTypes& types)
+{
+  for (const Section& section : plan.Sections)
+  {
+    if (types.CableNeochordae && section.Role == SectionRole::Neochordae)
+    {
+      return section.Elements;
+    }
+  }
+  return {};
+}
+
 void WriteElements(std::ostream& out,
                    const FEModel& model,
                    const DeckPlan& plan,
@@ -342,6 +356,12 @@ void WriteElements(std::ostream& out,
 {
   for (const Section& section : plan.Sections)
   {
+    if (types.CableNeochordae && section.Role == SectionRole::Neochordae)
+    {
+      out << "** " << section.SetName << ": " << section.Elements.size()
+          << " elements written as cables (below)\n";
+      continue;
+    }
     for (ElementKind kind : { ElementKind::Triangle, ElementKind::Quad, ElementKind::Truss })
     {
       std::vector<int> block;
@@ -375,27 +395,46 @@ void WriteElements(std::ostream& out,
   }
 }
 
-void WriteSets(std::ostream& out, const FEModel& model, const DeckPlan& plan)
+void WriteSets(std::ostream& out,
+               const FEModel& model,
+               const DeckPlan& plan,
+               const ElementTypes& types)
 {
+  const std::vector<int> omitted = OmittedElements(plan, types);
+  auto kept = [&omitted](const std::vector<int>& ids)
+  {
+    std::vector<int> left;
+    std::set_difference(
+      ids.begin(), ids.end(), omitted.begin(), omitted.end(), std::back_inserter(left));
+    return left;
+  };
   for (const auto& kind :
        { std::make_pair("NSET", &model.NodeSets), std::make_pair("ELSET", &model.ElementSets) })
   {
+    const bool elements = kind.second == &model.ElementSets;
     for (const NamedIdSet& set : *kind.second)
     {
-      if (set.second.empty())
+      const std::vector<int> members = elements ? kept(set.second) : set.second;
+      if (members.empty())
       {
-        out << "** " << set.first << " is empty: a set needs members, so it is left out.\n";
+        out << "** " << set.first << (set.second.empty() ? " is empty" : " holds only cables")
+            << ": a set needs members, so it is left out.\n";
         continue;
       }
       out << "*" << kind.first << ", " << kind.first << "=" << set.first << "\n";
-      WriteIdLines(out, OneBased(set.second));
+      WriteIdLines(out, OneBased(members));
     }
   }
   out << "** Section sets: every element is in exactly one.\n";
   for (const Section& section : plan.Sections)
   {
+    const std::vector<int> members = kept(section.Elements);
+    if (members.empty())
+    {
+      continue;
+    }
     out << "*ELSET, ELSET=" << section.SetName << "\n";
-    WriteIdLines(out, OneBased(section.Elements));
+    WriteIdLines(out, OneBased(members));
   }
   if (!plan.LeafletElements.empty())
   {

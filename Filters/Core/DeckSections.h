@@ -91,7 +91,12 @@ struct ElementTypes
   const char* Triangle;
   const char* Quad;
   const char* Chord;
+  /// The neochordae are left out of the elements and sets: the body writes each as a cable.
+  bool CableNeochordae = false;
 };
+
+/// The elements WriteElements and WriteSets leave out for @p types, ascending.
+std::vector<int> OmittedElements(const DeckPlan& plan, const ElementTypes& types);
 
 /// Small-strain shear modulus of a Fung leaflet matched on the equibiaxial membrane path:
 /// the Fung law gives S = C (A1 + A2 + 2 A3) / 2 · E there, an incompressible isotropic
@@ -123,8 +128,12 @@ void WriteElements(std::ostream& out,
                    const FEModel& model,
                    const DeckPlan& plan,
                    const ElementTypes& types);
-/// The model's non-empty sets, then the generated section sets and LEAFLETS.
-void WriteSets(std::ostream& out, const FEModel& model, const DeckPlan& plan);
+/// The model's non-empty sets, then the generated section sets and LEAFLETS, without the
+/// elements @p types leaves out.
+void WriteSets(std::ostream& out,
+               const FEModel& model,
+               const DeckPlan& plan,
+               const ElementTypes& types);
 /// Model-data *BOUNDARY on ANNULUS (up to @p annulusDof) and the papillary sets (up to
 /// @p papillaryDof).
 void WriteSupports(std::ostream& out, const DeckPlan& plan, int annulusDof, int papillaryDof);

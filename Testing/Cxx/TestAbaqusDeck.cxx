@@ -420,9 +420,22 @@ void TestRepairSteps()
     CHECK(text.find("The ring is held.", cycle) != std::string::npos);
     // The ring step (before the cycle) holds the stitch before it.
     CHECK(text.find("The stitch is held.", stitch) < cycle);
-    CHECK(text.find("ELSET=SEC_NEOCHORDAE, MATERIAL=NEOCHORDAE_EPTFE") != std::string::npos);
-    CHECK(text.find("*MATERIAL, NAME=NEOCHORDAE_EPTFE\n*ELASTIC\n60., 0.45\n") !=
-          std::string::npos);
+    if (dialect == DeckDialect::Abaqus)
+    {
+      CHECK(text.find("ELSET=SEC_NEOCHORDAE, MATERIAL=NEOCHORDAE_EPTFE") != std::string::npos);
+      CHECK(text.find("*MATERIAL, NAME=NEOCHORDAE_EPTFE\n*ELASTIC\n60., 0.45\n") !=
+            std::string::npos);
+    }
+    else
+    {
+      // CalculiX: each neochord a tension-only SPRINGA cable of the suture's E A / L, its chain
+      // left out of the elements and sets.
+      CHECK(text.find("*ELEMENT, TYPE=SPRINGA, ELSET=NEOCHORD_CABLE_") != std::string::npos);
+      CHECK(text.find(", NONLINEAR\n0., ") != std::string::npos);
+      CHECK(text.find("(E = 60. MPa") != std::string::npos);
+      CHECK(text.find("ELSET=SEC_NEOCHORDAE, MATERIAL=") == std::string::npos);
+      CHECK(text.find("*ELSET, ELSET=NEOCHORDAE\n") == std::string::npos);
+    }
     std::printf("repair steps (%s): suture, stitch and ring steps written and held\n", name.c_str());
   }
 

@@ -35,11 +35,15 @@ def main():
     # And a flail P2: its chordae cut (ChordaeEdit).
     SaveData(os.path.join(out, "normal_valve_rupture_p2.inp"),
              proxy=ChordaeEdit(Input=valve, CutChordae=1, Segment="P2"), Dialect="CalculiX")
+    # Four ePTFE neochordae on P2, its native chordae cut (ChordaeEdit).
+    SaveData(os.path.join(out, "normal_valve_neochordae_p2.inp"),
+             proxy=ChordaeEdit(Input=valve, Segment="P2", AddNeochordae=1, NeochordCount=4),
+             Dialect="CalculiX")
     # And the posterior scallops separated by clefts to half the leaflet height (ScallopClefts).
     SaveData(os.path.join(out, "normal_valve_clefts.inp"),
              proxy=ScallopClefts(Input=valve, CleftDepth=0.5), Dialect="CalculiX")
-    print("wrote the CalculiX decks of normal_valve with an edge-to-edge stitch, a flail P2 and "
-          "scallop clefts")
+    print("wrote the CalculiX decks of normal_valve with an edge-to-edge stitch, a flail P2, P2 "
+          "neochordae and scallop clefts")
 
 
 mitraltest.run(main)

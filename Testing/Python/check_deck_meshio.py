@@ -7,7 +7,8 @@ Usage: /usr/bin/python3 check_deck_meshio.py DECK NODES ELEMENTS
 meshio is an independent reader: it resolves every *NSET/*ELSET id against the *NODE and
 *ELEMENT ids, so a deck it reads with the expected counts has consistent 1-based ids. meshio does
 not know CalculiX's grounded SPRING1 elements (the static stabiliser of the CalculiX dialect,
-no part of the valve mesh); their blocks are left out before reading, and counted apart.
+no part of the valve mesh) nor its SPRINGA neochord cables (each doubling a neochord's beams);
+their blocks are left out before reading, and counted apart.
 Prints PASSED on success.
 """
 import io
@@ -17,12 +18,14 @@ from meshio.abaqus._abaqus import read_buffer
 
 
 def without_springs(text):
-    """The deck without its *ELEMENT, TYPE=SPRING1 blocks, and the number of springs left out."""
+    """The deck without its *ELEMENT, TYPE=SPRING1 and SPRINGA blocks, and the number of springs
+    left out."""
     kept, springs, skipping = [], 0, False
     for line in text.splitlines(keepends=True):
         if line.startswith("*") and not line.startswith("**"):
             words = line.upper().replace(" ", "")
-            skipping = words.startswith("*ELEMENT,") and "TYPE=SPRING1" in words
+            skipping = words.startswith("*ELEMENT,") and (
+                "TYPE=SPRING1" in words or "TYPE=SPRINGA" in words)
         elif skipping and line.strip():
             springs += 1
         if not skipping:

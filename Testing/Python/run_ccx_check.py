@@ -43,6 +43,7 @@ def read_deck(path):
         lines = f.read().splitlines()
     nodes, sets, steps, pressure = {}, {}, [], None
     springs, stiffness, spring_set, shells = {}, {}, None, []
+    used = set()
     i = 0
     while i < len(lines):
         line = lines[i]
@@ -52,6 +53,8 @@ def read_deck(path):
             continue
         rows, nxt = data_lines(lines, i)
         params = line.upper().replace(" ", "")
+        if keyword == "*ELEMENT":  # every node an element uses (the .frd holds those)
+            used.update(int(v) for row in rows for v in row[1:] if v)
         if keyword == "*NODE":
             for row in rows:
                 nodes[int(row[0])] = tuple(float(v) for v in row[1:4])
@@ -63,7 +66,7 @@ def read_deck(path):
         elif keyword == "*ELEMENT" and "TYPE=SPRING1" in params:
             spring_set = re.search(r"ELSET=([A-Z0-9_]+)", params).group(1)
             springs[spring_set] = [int(row[1]) for row in rows]
-        elif keyword == "*SPRING":
+        elif keyword == "*SPRING" and "NONLINEAR" not in params:  # not the neochord cables
             name = re.search(r"ELSET=([A-Z0-9_]+)", params).group(1)
             stiffness[name] = (int(rows[0][0]), float(rows[1][0]))
         elif keyword == "*STEP":
@@ -80,6 +83,8 @@ def read_deck(path):
         i = nxt
     grounded = [(node, stiffness[name][0], stiffness[name][1])
                 for name, ids in springs.items() for node in ids]
+    # Nodes on no element (a neochord cable's interior) are held and left out of the .frd.
+    nodes = {n: p for n, p in nodes.items() if n in used}
     return nodes, sets, steps, pressure, grounded, shells
 
 
