@@ -122,7 +122,10 @@ std::vector<int> FreeLeafletNodes(const FEModel& model, const DeckPlan& plan)
 }
 
 /// Writes the stabilising springs; returns the last element id used.
-int WriteSprings(std::ostream& out, const FEModel& model, const DeckPlan& plan, const DeckOptions& o)
+int WriteSprings(std::ostream& out,
+                 const FEModel& model,
+                 const DeckPlan& plan,
+                 const DeckOptions& o)
 {
   const std::vector<int> nodes = FreeLeafletNodes(model, plan);
   if (o.CalculixLeafletSpring <= 0.0 || nodes.empty())
@@ -165,9 +168,10 @@ std::vector<int> WriteNeochordCables(std::ostream& out,
                                      const DeckOptions& o,
                                      int lastId)
 {
-  const auto section = std::find_if(plan.Sections.begin(),
-                                    plan.Sections.end(),
-                                    [](const Section& s) { return s.Role == SectionRole::Neochordae; });
+  const auto section =
+    std::find_if(plan.Sections.begin(),
+                 plan.Sections.end(),
+                 [](const Section& s) { return s.Role == SectionRole::Neochordae; });
   if (section == plan.Sections.end())
   {
     return {};
