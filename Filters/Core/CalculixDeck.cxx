@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The CalculiX 2.20 body of the deck: isotropic leaflet substitute, B31 chordae, stabilising
 // springs, supports and static NLGEOM steps (suture, then the systolic pressure ramp).
+#include "ChordaeCables.h"
 #include "DeckSections.h"
 
 #include <algorithm>
@@ -154,8 +155,8 @@ int WriteSprings(std::ostream& out,
   return id;
 }
 
-/// The neochordae as cables: each chain of NEOCHORDAE elements between two nodes that other
-/// elements or the papillary sets also use (its tip and its free-edge node) becomes one
+/// The neochordae as cables: each chain of NEOCHORDAE elements between two junctions (its tip
+/// and its free-edge node: closure::BuildChordae's chains, the papillary nodes held) becomes one
 /// SPRINGA between them, tension-only, slack until the ends are the chain's length L apart and
 /// then of stiffness E A / L. The chain's elements are left out of the deck (WriteElements)
 /// and its interior nodes, which no element then uses, are held. A slack suture laid on its
@@ -176,83 +177,37 @@ std::vector<int> WriteNeochordCables(std::ostream& out,
   {
     return {};
   }
-  const std::set<int> members(section->Elements.begin(), section->Elements.end());
-  std::vector<int> uses(static_cast<std::size_t>(model.GetNumberOfNodes()), 0);
-  std::vector<char> anchor(uses.size(), 0);
-  std::vector<std::vector<int>> elementsOf(uses.size());
-  for (int e = 0; e < model.GetNumberOfElements(); ++e)
+  std::vector<char> held(static_cast<std::size_t>(model.GetNumberOfNodes()), 0);
+  for (const std::string& name : plan.PapillarySets)
   {
-    for (int k = model.Offsets[e]; k < model.Offsets[e + 1]; ++k)
+    for (int n : *FEModel::FindSet(model.NodeSets, name))
     {
-      const std::size_t n = static_cast<std::size_t>(model.Connectivity[k]);
-      if (members.count(e))
-      {
-        elementsOf[n].push_back(e);
-      }
-      else
-      {
-        anchor[n] = 1;
-      }
+      held[static_cast<std::size_t>(n)] = 1;
     }
   }
-  for (const NamedIdSet& set : model.NodeSets)
-  {
-    if (std::find(plan.PapillarySets.begin(), plan.PapillarySets.end(), set.first) !=
-        plan.PapillarySets.end())
-    {
-      for (int n : set.second)
-      {
-        anchor[static_cast<std::size_t>(n)] = 1;
-      }
-    }
-  }
-  const ChordaeMaterial suture = ChordaeFor(o, SectionRole::Neochordae, model);
-  std::set<int> walked;
+  std::vector<std::string> warnings; // about the native chordae, not this deck's business
+  const closure::ChordaeCables chordae = closure::BuildChordae(model, o, held, false, warnings);
   std::vector<int> interior;
   std::vector<std::string> laws;
-  for (int start = 0; start < model.GetNumberOfNodes(); ++start)
+  for (const closure::Cable& cable : chordae.Cables)
   {
-    if (!anchor[static_cast<std::size_t>(start)])
+    const closure::Chain& chain = chordae.Chains[static_cast<std::size_t>(cable.Chain)];
+    if (!std::binary_search(section->Elements.begin(), section->Elements.end(), chain.Elements[0]))
     {
       continue;
     }
-    for (int first : elementsOf[static_cast<std::size_t>(start)])
-    {
-      if (walked.count(first))
-      {
-        continue;
-      }
-      // Walk the chain from this anchor to the next.
-      int node = start, element = first;
-      double length = 0.0;
-      while (true)
-      {
-        walked.insert(element);
-        const int a = model.Connectivity[model.Offsets[element]];
-        const int b = model.Connectivity[model.Offsets[element] + 1];
-        const int next = a == node ? b : a;
-        length += (model.Nodes[next] - model.Nodes[node]).norm();
-        node = next;
-        const std::vector<int>& around = elementsOf[static_cast<std::size_t>(node)];
-        if (anchor[static_cast<std::size_t>(node)] || around.size() != 2)
-        {
-          break;
-        }
-        interior.push_back(node);
-        element = around[0] == element ? around[1] : around[0];
-      }
-      const double distance = (model.Nodes[node] - model.Nodes[start]).norm();
-      const double slack = length - distance;
-      const double stiffness = suture.YoungsModulus * suture.Area / length;
-      const int id = ++lastId;
-      out << "*ELEMENT, TYPE=SPRINGA, ELSET=NEOCHORD_CABLE_" << id << "\n"
-          << id << ", " << start + 1 << ", " << node + 1 << "\n";
-      laws.push_back("*SPRING, ELSET=NEOCHORD_CABLE_" + std::to_string(id) + ", NONLINEAR\n" +
-                     Numbers({ 0.0, std::min(slack, 0.0) - length }) + "\n" +
-                     Numbers({ 0.0, slack }) + "\n" +
-                     Numbers({ stiffness * length, slack + length }) + "\n");
-    }
+    interior.insert(interior.end(), chain.Interior.begin(), chain.Interior.end());
+    const double distance = (model.Nodes[cable.Node[1]] - model.Nodes[cable.Node[0]]).norm();
+    const double slack = cable.Length - distance;
+    const int id = ++lastId;
+    out << "*ELEMENT, TYPE=SPRINGA, ELSET=NEOCHORD_CABLE_" << id << "\n"
+        << id << ", " << cable.Node[0] + 1 << ", " << cable.Node[1] + 1 << "\n";
+    laws.push_back("*SPRING, ELSET=NEOCHORD_CABLE_" + std::to_string(id) + ", NONLINEAR\n" +
+                   Numbers({ 0.0, std::min(slack, 0.0) - cable.Length }) + "\n" +
+                   Numbers({ 0.0, slack }) + "\n" +
+                   Numbers({ cable.Stiffness, slack + cable.Length }) + "\n");
   }
+  const ChordaeMaterial suture = ChordaeFor(o, SectionRole::Neochordae, model);
   out << "** Neochordae: force against the change of the ends' distance, zero while the suture is\n"
       << "** slack (by its length L less that distance), then E A / L (E = "
       << Number(suture.YoungsModulus) << " MPa, A = " << Number(suture.Area) << " mm2).\n";

@@ -3,8 +3,6 @@
 // heading, nodes, elements, sets and boundary conditions.
 #include "DeckSections.h"
 
-#include <iterator>
-
 #include "AbaqusDeck.h"
 
 #include <algorithm>
@@ -12,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <set>
 
 namespace mitral
@@ -337,11 +336,19 @@ void WriteNodes(std::ostream& out, const FEModel& model)
   }
 }
 
+namespace
+{
+bool WrittenAsCables(const Section& section, const ElementTypes& types)
+{
+  return types.CableNeochordae && section.Role == SectionRole::Neochordae;
+}
+}
+
 std::vector<int> OmittedElements(const DeckPlan& plan, const ElementTypes& types)
 {
   for (const Section& section : plan.Sections)
   {
-    if (types.CableNeochordae && section.Role == SectionRole::Neochordae)
+    if (WrittenAsCables(section, types))
     {
       return section.Elements;
     }
@@ -356,7 +363,7 @@ void WriteElements(std::ostream& out,
 {
   for (const Section& section : plan.Sections)
   {
-    if (types.CableNeochordae && section.Role == SectionRole::Neochordae)
+    if (WrittenAsCables(section, types))
     {
       out << "** " << section.SetName << ": " << section.Elements.size()
           << " elements written as cables (below)\n";
