@@ -1,38 +1,34 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ScallopClefts.h"
 
+#include "ShellTopology.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <limits>
 
 namespace mitral
 {
 namespace
 {
-/// Neighbours of every node along the shell elements' edges (consecutive corners).
+/// Neighbours of every node along the shell elements' edges, ascending (ShellTopology's edges
+/// come sorted, the smaller id first).
 std::vector<std::vector<int>> ShellNeighbours(const CleftMesh& mesh)
 {
-  std::vector<std::vector<int>> neighbours(mesh.Nodes.size());
+  std::vector<std::vector<int>> faces;
   for (std::size_t e = 0; e < mesh.Elements.size(); ++e)
   {
-    const std::vector<int>& corners = mesh.Elements[e];
-    if (!mesh.Shell[e] || corners.size() < 3)
+    if (mesh.Shell[e] && mesh.Elements[e].size() >= 3)
     {
-      continue;
-    }
-    for (std::size_t k = 0; k < corners.size(); ++k)
-    {
-      const int a = corners[k];
-      const int b = corners[(k + 1) % corners.size()];
-      neighbours[static_cast<std::size_t>(a)].push_back(b);
-      neighbours[static_cast<std::size_t>(b)].push_back(a);
+      faces.push_back(mesh.Elements[e]);
     }
   }
-  for (std::vector<int>& list : neighbours)
+  const ShellTopology topology(faces);
+  std::vector<std::vector<int>> neighbours(mesh.Nodes.size());
+  for (const auto& [edge, uses] : topology.Edges())
   {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+    neighbours[static_cast<std::size_t>(edge.first)].push_back(edge.second);
+    neighbours[static_cast<std::size_t>(edge.second)].push_back(edge.first);
   }
   return neighbours;
 }

@@ -4,12 +4,11 @@
 // node: which nodes are copied, which elements take the copies, the new free boundary, the
 // shared apex, the lengths, and every refusal.
 #include "ScallopClefts.h"
+#include "ShellTopology.h"
 #include "TestHarness.h"
 
 #include <algorithm>
-#include <map>
 #include <string>
-#include <utility>
 
 namespace
 {
@@ -64,21 +63,15 @@ int ByColumn(int j, int)
 /// Edges used by exactly one shell element.
 int BoundaryEdges(const std::vector<std::vector<int>>& elements, const std::vector<char>& shell)
 {
-  std::map<std::pair<int, int>, int> uses;
+  std::vector<std::vector<int>> faces;
   for (std::size_t e = 0; e < elements.size(); ++e)
   {
-    if (!shell[e])
+    if (shell[e])
     {
-      continue;
-    }
-    for (std::size_t k = 0; k < elements[e].size(); ++k)
-    {
-      const int a = elements[e][k], b = elements[e][(k + 1) % elements[e].size()];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
+      faces.push_back(elements[e]);
     }
   }
-  return static_cast<int>(
-    std::count_if(uses.begin(), uses.end(), [](const auto& entry) { return entry.second == 1; }));
+  return static_cast<int>(mitral::ShellTopology(faces).BoundaryEdges().size());
 }
 
 bool Uses(const std::vector<int>& element, int node)

@@ -54,16 +54,6 @@ vtkSmartPointer<vtkUnstructuredGrid> Cut(vtkDataObject* input,
   return mesh;
 }
 
-int Members(vtkDataArray* set)
-{
-  int count = 0;
-  for (vtkIdType k = 0; set && k < set->GetNumberOfTuples(); ++k)
-  {
-    count += set->GetComponent(k, 0) != 0.0 ? 1 : 0;
-  }
-  return count;
-}
-
 /// Copies, arrays and elements of @p cut against its input @p mesh.
 void CheckCut(vtkUnstructuredGrid* mesh, vtkUnstructuredGrid* cut, int expectedCopies)
 {
@@ -85,8 +75,10 @@ void CheckCut(vtkUnstructuredGrid* mesh, vtkUnstructuredGrid* cut, int expectedC
   vtkDataArray* cleft = cut->GetPointData()->GetArray("NSET_CLEFT");
   CHECK(freeEdge && cleft && freeEdge->GetNumberOfTuples() == cut->GetNumberOfPoints());
   // Both sides of two clefts and their apexes.
-  CHECK(Members(cleft) == 2 * copies + 2);
-  CHECK(Members(freeEdge) == Members(mesh->GetPointData()->GetArray("NSET_FREE_EDGE")) + 2);
+  using mitraltest::CountMembers;
+  CHECK(CountMembers(cut->GetPointData(), "NSET_CLEFT") == 2 * copies + 2);
+  CHECK(CountMembers(cut->GetPointData(), "NSET_FREE_EDGE") ==
+        CountMembers(mesh->GetPointData(), "NSET_FREE_EDGE") + 2);
   // P2's elements take the copies; no other element does.
   vtkDataArray* p2 = cut->GetCellData()->GetArray("ELSET_P2");
   vtkNew<vtkIdList> ids;
