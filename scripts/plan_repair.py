@@ -611,10 +611,6 @@ def plan(source, out, workers=2, resolution=(120, 15), plot=True, state=True, lo
                         not read_json(os.path.join(folder, "queue.json"))["complete"])
 
         work(filters, folder, valve, out, load_steps, alive=helpers_left, progress=report, log=log)
-        if plot:  # while the helpers close their last candidates, on this idle core
-            import matplotlib
-            matplotlib.use("Agg")
-            import matplotlib.pyplot  # noqa: F401
         rows = collect(folder, helpers)
         for helper in helpers:
             helper.wait(timeout=60)
