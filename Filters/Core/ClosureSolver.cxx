@@ -120,6 +120,11 @@ private:
   /// Supports and prescribed motions, laws, membranes, hinges, chordae and
   /// contact.
   void Setup(std::vector<std::string>& warnings);
+  /// Load's annulus plane: the least-squares plane of the annulus nodes where the prescribed
+  /// motions take them, its normal turned toward the atrium (the valve frame's +z, else
+  /// against the traced leaflets' summed ventricular area vector); the unloading band is the
+  /// thickness; the membranes' EversibleWeights.
+  void SetupPressurePlane();
   /// Residual forces at X (free and held nodes alike), and the stiffness bounds
   /// when asked.
   /// @p elementBounds false: the membranes' and hinges' bounds of the last
@@ -154,6 +159,13 @@ private:
                  " % lower over the last " + std::to_string(this->Stagnation) + " iterations"
              : std::string();
   }
+  /// Load at @p pressure (MPa).
+  PressureLoad LoadAt(double pressure) const
+  {
+    PressureLoad load = this->Load;
+    load.Pressure = pressure;
+    return load;
+  }
   /// ‖R‖₂ over the free nodes at X (contact pairs brought up to date).
   double ResidualNorm(double pressure);
 
@@ -171,6 +183,8 @@ private:
   ChordalBranches Branches; ///< the chordae's branch points: no unknowns of the relaxation
   std::vector<char> Branch; ///< per node: a branch point
   LeafletContact Contact;
+  PressureLoad Load;             ///< the pressure's plane and unloading, Pressure unset
+  std::vector<double> Eversible; ///< per membrane: Load.Eversible
 
   std::vector<char> Held;     ///< per node: position prescribed
   std::vector<Point3> Target; ///< per node: held position (X + prescribed motion)
@@ -286,6 +300,7 @@ void Solver::Setup(std::vector<std::string>& warnings)
                                    this->CollapsedTriangles,
                                    warnings);
   this->Normals.assign(this->Membranes.size(), Point3::Zero());
+  this->SetupPressurePlane();
   std::vector<std::array<int, 3>> triangles;
   triangles.reserve(this->Membranes.size());
   for (const Membrane& membrane : this->Membranes)
@@ -371,12 +386,58 @@ void Solver::Setup(std::vector<std::string>& warnings)
   }
 }
 
+void Solver::SetupPressurePlane()
+{
+  this->Load.UnloadAtrialFacing = false;
+  const std::vector<int>* annulus = FEModel::FindSet(this->Model.NodeSets, "ANNULUS");
+  if (!this->Options.UnloadAtrialFacing || !annulus || annulus->size() < 3)
+  {
+    return;
+  }
+  std::vector<Point3> ring;
+  for (int id : *annulus)
+  {
+    ring.push_back(this->Target[id]);
+  }
+  // The atrium's side: the mesh's valve frame, else the leaflets' summed ventricular area
+  // vector as traced (the annulus then encloses the free edge; where the repairs take the
+  // annulus, a ring drawn in past an open valve's free edge would turn that sum over).
+  Point3 ventricular = Point3::Zero();
+  if (this->Model.HasLandmarks)
+  {
+    ventricular = -this->Model.Landmarks.Frame.Z();
+  }
+  else
+  {
+    for (const Membrane& membrane : this->Membranes)
+    {
+      const Point3& x0 = this->Model.Nodes[membrane.Node[0]];
+      ventricular +=
+        (this->Model.Nodes[membrane.Node[1]] - x0).cross(this->Model.Nodes[membrane.Node[2]] - x0);
+    }
+  }
+  const std::pair<Point3, Point3> plane = FitPlane(ring);
+  if (!plane.first.allFinite() || !plane.second.allFinite() || ventricular.norm() == 0.0)
+  {
+    return;
+  }
+  this->Load.Origin = plane.first;
+  this->Load.Atrial = plane.second.dot(ventricular) > 0.0 ? Point3(-plane.second) : plane.second;
+  this->Load.Band = this->Thickness;
+  this->Load.UnloadAtrialFacing = true;
+  const std::vector<int>* freeEdge = FEModel::FindSet(this->Model.NodeSets, "FREE_EDGE");
+  this->Eversible = EversibleWeights(
+    this->Membranes, this->Target, *annulus, freeEdge ? *freeEdge : std::vector<int>());
+  this->Load.Eversible = &this->Eversible;
+}
+
 void Solver::ThreadedElementForces(double pressure, bool bounds)
 {
   const bool fung = this->Options.Law == ClosureLaw::Fung;
   const int workers = this->Pool->Size();
   const int membranes = static_cast<int>(this->Membranes.size());
   const int hinges = static_cast<int>(this->Hinges.size());
+  const PressureLoad load = this->LoadAt(pressure);
   this->Pool->Run(
     [&](int worker)
     {
@@ -386,7 +447,7 @@ void Solver::ThreadedElementForces(double pressure, bool bounds)
                     this->Laws,
                     fung,
                     this->Wrinkle,
-                    pressure,
+                    load,
                     this->X,
                     begin,
                     end,
@@ -449,7 +510,7 @@ void Solver::SerialElementForces(double pressure, bool bounds)
                     this->Laws,
                     this->Options.Law == ClosureLaw::Fung,
                     this->Wrinkle,
-                    pressure,
+                    this->LoadAt(pressure),
                     this->X,
                     this->Nodal,
                     this->Normals);

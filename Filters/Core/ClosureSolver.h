@@ -50,7 +50,25 @@
  * Pressure: a follower load p on the ventricular face (the one the right-hand-rule normal of
  * the connectivity points out of), recomputed on the deformed geometry: every triangle adds
  * −p n A / 3 to each corner, n A its current area vector, pushing the leaflets toward the
- * atrium. It rises in LoadSteps equal increments to PeakPressure.
+ * atrium. It rises in LoadSteps equal increments to PeakPressure. The pressure acts where the
+ * leaflet parts ventricle from atrium. Tissue above the annulus plane whose ventricular face looks
+ * up, toward the atrium (a flail scallop everted and folded back over its leaflet), has atrial
+ * blood on both faces: with UnloadAtrialFacing (default) a triangle carries the share
+ * 1 − w s((c − 0.3) / 0.7) s(z / h) of p, s the smoothstep 3t² − 2t³ on [0, 1], c = n · a the
+ * facing of its ventricular normal n, a the annulus plane's normal toward the atrium (the
+ * least-squares plane of the annulus nodes where the prescribed motions take them; a from the
+ * valve frame's +z, else against the traced leaflets' summed ventricular area), z its centre's
+ * height above that plane, and w = s((σ − 1/4) / (1/4)), σ its corners' mean d_a / (d_a + d_f),
+ * d_a and d_f the distances along the mesh's edges (the nodes where the prescribed motions take
+ * them) from the annulus and the free edge.
+ * So a face looking more than 17° above the plane sheds the pressure, all of it looking straight
+ * up, more than h above the plane, in the free half of the leaflet; faces that look down or
+ * sideways, lie below the plane (the coapting tips in the ventricle) or in the quarter of the
+ * leaflet next to the annulus (which a ring or a suture cinching the annulus turns over without
+ * everting anything) carry p. Without it the follower load, pushing along the everted face's
+ * normal, presses a flail scallop flat onto its leaflet. An onset at c = 0 (full at 0.6) made
+ * two ringed resections of the dilated sample oscillate, tissue next to their sutures flipping
+ * in and out of the unloading, and stop at 90–96 mmHg.
  *
  * Contact: every leaflet node against every leaflet triangle, both ways, within a leaflet too
  * (folds), a penalty keeping mid-surfaces one thickness h apart. With c the triangle's closest
@@ -104,8 +122,8 @@
  * Euclidean norm of the nodal pressure loads p a_i on the reference geometry (step 0: at the
  * first increment's pressure, or the reactions' norm if larger, and to 10 × Tolerance: unloaded,
  * a slack leaflet resists out-of-plane motion by bending alone and relaxation creeps; step 0 is
- * only where the load steps start, and each of them meets Tolerance). On the default valve model the
- * default 1e-2 places every node within 0.022 mm (0.04 h) of the 1e-4 solution. A step that
+ * only where the load steps start, and each of them meets Tolerance). On the default valve model
+ * the default 1e-2 places every node within 0.022 mm (0.04 h) of the 1e-4 solution. A step that
  * does not converge in MaximumIterations, or whose best residual has fallen by less than 10 %
  * over its last 5000 iterations (2 per free node on a finer mesh: no equilibrium within
  * reach), stops the solve: the last converged state is kept,
@@ -191,6 +209,9 @@ struct ClosureOptions
   /// pushes on the other, so about half that); the penalty stiffens beyond that (see Contact
   /// above). 0 switches contact off.
   double ContactStiffness = 50.0;
+  /// Leaflet tissue above the annulus plane that faces the atrium carries no pressure (see
+  /// Pressure in the file comment); false: the follower load on every leaflet triangle.
+  bool UnloadAtrialFacing = true;
   /// Threads of the membrane and hinge loops. 0 (the default): the environment variable
   /// MITRALKIT_THREADS when it is a positive integer, else every core, at most one per 1000
   /// membrane triangles; a positive value is taken as it is. The result is the same to the last

@@ -3,6 +3,8 @@
 // results.
 #include "MembraneElements.h"
 
+#include "ShellTopology.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -188,6 +190,13 @@ inline void MaterialBlocks(const Membrane& mem,
   }
 }
 
+/// s(t) = 3 t² − 2 t³ of @p t clamped to [0, 1].
+double SmoothStep(double t)
+{
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
 /// One membrane's internal force and follower load on its corners at @p x, its
 /// current unit normal, and, when @p bounds, its corners' stiffness bounds,
 /// block[k] + I × isotropic[k].
@@ -195,7 +204,8 @@ inline void MembraneForce(Membrane& mem,
                           const Law& law,
                           bool fung,
                           double wrinkle,
-                          double pressure,
+                          const PressureLoad& pressureLoad,
+                          double eversible,
                           const std::vector<Point3>& x,
                           bool bounds,
                           Point3 force[3],
@@ -207,6 +217,7 @@ inline void MembraneForce(Membrane& mem,
   const Point3& x0 = x[mem.Node[0]];
   const Point3 d1 = x[mem.Node[1]] - x0;
   const Point3 d2 = x[mem.Node[2]] - x0;
+  const double pressure = pressureLoad.Pressure;
   const Point3 f0 = d1 * mem.Inv[0] + d2 * mem.Inv[2];
   const Point3 f1 = d1 * mem.Inv[1] + d2 * mem.Inv[3];
   Respond(
@@ -214,7 +225,10 @@ inline void MembraneForce(Membrane& mem,
   const Point3 p0 = f0 * r.S11 + f1 * r.S12;
   const Point3 p1 = f0 * r.S12 + f1 * r.S22;
   const Point3 area2 = d1.cross(d2); // twice the area vector, ventricular normal
-  const Point3 load = area2 * (-pressure / 6.0);
+  const double share = pressureLoad.UnloadAtrialFacing && eversible > 0.0
+                         ? pressureLoad.Share(x0 + (d1 + d2) / 3.0, area2, eversible)
+                         : 1.0;
+  const Point3 load = area2 * (-pressure * share / 6.0);
   const Point3 g1 = (p0 * mem.Inv[0] + p1 * mem.Inv[1]) * mem.Volume;
   const Point3 g2 = (p0 * mem.Inv[2] + p1 * mem.Inv[3]) * mem.Volume;
   force[0] = g1 + g2 + load;
@@ -252,11 +266,84 @@ inline void MembraneForce(Membrane& mem,
 }
 } // namespace
 
+double PressureLoad::Share(const Point3& centre, const Point3& area, double eversible) const
+{
+  if (!this->UnloadAtrialFacing)
+  {
+    return 1.0;
+  }
+  const double length = area.norm();
+  if (!(length > 0.0))
+  {
+    return 1.0;
+  }
+  const double facing =
+    SmoothStep((area.dot(this->Atrial) / length - AtrialFacingOnset) / (1.0 - AtrialFacingOnset));
+  if (facing == 0.0)
+  {
+    return 1.0;
+  }
+  const double height = (centre - this->Origin).dot(this->Atrial);
+  const double above =
+    this->Band > 0.0 ? SmoothStep(height / this->Band) : (height > 0.0 ? 1.0 : 0.0);
+  return 1.0 - eversible * facing * above;
+}
+
+std::vector<double> EversibleWeights(const std::vector<Membrane>& membranes,
+                                     const std::vector<Point3>& x,
+                                     const std::vector<int>& annulus,
+                                     const std::vector<int>& freeEdge)
+{
+  ShellTopology topology;
+  for (const Membrane& mem : membranes)
+  {
+    topology.AddFace(mem.Node, 3);
+  }
+  topology.Finish();
+  const std::vector<double> fromAnnulus = topology.DistancesFrom(annulus, x);
+  std::vector<double> fromEdge;
+  double largest = 0.0;
+  if (!freeEdge.empty())
+  {
+    fromEdge = topology.DistancesFrom(freeEdge, x);
+  }
+  for (double d : fromAnnulus)
+  {
+    if (std::isfinite(d))
+    {
+      largest = std::max(largest, d);
+    }
+  }
+  auto position = [&](int node)
+  {
+    const double da = fromAnnulus[node];
+    if (!std::isfinite(da))
+    {
+      return 1.0; // a piece no annulus holds
+    }
+    if (!fromEdge.empty() && std::isfinite(fromEdge[node]))
+    {
+      const double sum = da + fromEdge[node];
+      return sum > 0.0 ? da / sum : 1.0;
+    }
+    return largest > 0.0 ? da / largest : 1.0;
+  };
+  std::vector<double> weights;
+  weights.reserve(membranes.size());
+  for (const Membrane& mem : membranes)
+  {
+    const double sigma =
+      (position(mem.Node[0]) + position(mem.Node[1]) + position(mem.Node[2])) / 3.0;
+    weights.push_back(SmoothStep((sigma - 0.25) / 0.25));
+  }
+  return weights;
+}
+
 void AddMembraneForces(std::vector<Membrane>& membranes,
                        const std::vector<Law>& laws,
                        bool fung,
                        double wrinkle,
-                       double pressure,
+                       const PressureLoad& load,
                        const std::vector<Point3>& x,
                        NodalForces& forces,
                        std::vector<Point3>& normals)
@@ -272,7 +359,8 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
                   laws[mem.LawIndex],
                   fung,
                   wrinkle,
-                  pressure,
+                  load,
+                  load.Eversible ? (*load.Eversible)[t] : 1.0,
                   x,
                   bounds,
                   force,
@@ -299,7 +387,7 @@ void MembraneSlots(std::vector<Membrane>& membranes,
                    const std::vector<Law>& laws,
                    bool fung,
                    double wrinkle,
-                   double pressure,
+                   const PressureLoad& load,
                    const std::vector<Point3>& x,
                    int begin,
                    int end,
@@ -314,7 +402,8 @@ void MembraneSlots(std::vector<Membrane>& membranes,
                   laws[mem.LawIndex],
                   fung,
                   wrinkle,
-                  pressure,
+                  load,
+                  load.Eversible ? (*load.Eversible)[t] : 1.0,
                   x,
                   bounds,
                   &slots.Force[3 * t],

@@ -32,6 +32,47 @@ struct Membrane
   int Element;       ///< the model's element it belongs to
 };
 
+/// The transvalvular pressure on the leaflets' ventricular faces (ClosureSolver.h, Pressure).
+struct PressureLoad
+{
+  double Pressure = 0.0; ///< MPa
+  /// Tissue above the annulus plane whose ventricular face looks toward the atrium (an everted,
+  /// flail scallop) has atrial blood on both faces and carries a smaller share (Share); false:
+  /// every triangle carries the whole pressure.
+  bool UnloadAtrialFacing = false;
+  Point3 Atrial = Point3::UnitZ(); ///< unit normal of the annulus plane, toward the atrium
+  Point3 Origin = Point3::Zero();  ///< a point of the annulus plane
+  double Band = 0.0;               ///< height above the plane (mm) over which the unloading sets in
+  /// Per membrane, how far the unloading applies to it (0–1, EversibleWeights); null: fully.
+  const std::vector<double>* Eversible = nullptr;
+
+  PressureLoad(double pressure = 0.0) // NOLINT: a bare pressure loads every face
+    : Pressure(pressure)
+  {
+  }
+  /// The share of the pressure on a triangle with centre @p centre and area vector @p area
+  /// (any positive length, along the ventricular normal) and weight @p eversible:
+  /// 1 − eversible · s((c − c₀) / (1 − c₀)) · s(height / Band), s the smoothstep on [0, 1],
+  /// c₀ = AtrialFacingOnset,
+  /// c = n · Atrial the facing of its ventricular normal n, height its centre's above the
+  /// plane; 1 when UnloadAtrialFacing is off.
+  double Share(const Point3& centre, const Point3& area, double eversible = 1.0) const;
+};
+
+/// The facing n · Atrial beyond which a ventricular face above the annulus plane starts to shed
+/// the pressure: it looks more than 17° above the plane. It sheds all of it looking straight up.
+constexpr double AtrialFacingOnset = 0.3;
+
+/// Per membrane, the weight of the unloading (PressureLoad::Eversible): s((σ − 1/4) / (1/4)),
+/// σ the mean over its corners of d_a / (d_a + d_f), d_a and d_f a node's distances along the
+/// mesh edges at @p x from the nearest @p annulus and @p freeEdge node (without free-edge
+/// nodes, d_a over the largest d_a). So the quarter of the leaflet next to the annulus keeps
+/// its pressure, the free half may evert.
+std::vector<double> EversibleWeights(const std::vector<Membrane>& membranes,
+                                     const std::vector<Point3>& x,
+                                     const std::vector<int>& annulus,
+                                     const std::vector<int>& freeEdge);
+
 /// The membranes of @p model's leaflet elements (thickness @p thickness): law 1
 /// for POSTERIOR elements, 0 otherwise. A triangle two of whose corners the
 /// prescribed motions bring onto one point (both @p held, @p target within 1e-6
@@ -46,8 +87,8 @@ std::vector<Membrane> BuildMembranes(const FEModel& model,
                                      int& collapsed,
                                      std::vector<std::string>& warnings);
 
-/// Adds every membrane's internal force and the follower pressure (@p pressure,
-/// MPa, on the ventricular face) at positions @p x to @p forces (and the
+/// Adds every membrane's internal force and the follower pressure (@p load, on the
+/// ventricular face) at positions @p x to @p forces (and the
 /// stiffness bounds when it asks);
 /// @p normals receives each membrane's current unit normal. @p wrinkle < 0: no
 /// tension field.
@@ -55,7 +96,7 @@ void AddMembraneForces(std::vector<Membrane>& membranes,
                        const std::vector<Law>& laws,
                        bool fung,
                        double wrinkle,
-                       double pressure,
+                       const PressureLoad& load,
                        const std::vector<Point3>& x,
                        NodalForces& forces,
                        std::vector<Point3>& normals);
@@ -83,7 +124,7 @@ void MembraneSlots(std::vector<Membrane>& membranes,
                    const std::vector<Law>& laws,
                    bool fung,
                    double wrinkle,
-                   double pressure,
+                   const PressureLoad& load,
                    const std::vector<Point3>& x,
                    int begin,
                    int end,

@@ -2,8 +2,10 @@
 #include "ShellTopology.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <numeric>
+#include <queue>
 #include <set>
 
 namespace mitral
@@ -256,6 +258,64 @@ std::vector<std::vector<int>> ShellTopology::Chains(const std::vector<Edge>& edg
     }
   }
   return chains;
+}
+
+std::vector<double> ShellTopology::DistancesFrom(const std::vector<int>& sources,
+                                                 const std::vector<Point3>& nodes) const
+{
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<double> distance(nodes.size(), infinity);
+  // Adjacency in compressed rows.
+  std::vector<int> start(nodes.size() + 1, 0);
+  auto valid = [&](int n) { return n >= 0 && static_cast<std::size_t>(n) < nodes.size(); };
+  for (const auto& [edge, uses] : this->EdgeUses)
+  {
+    if (valid(edge.first) && valid(edge.second))
+    {
+      ++start[edge.first + 1];
+      ++start[edge.second + 1];
+    }
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> fill(start.begin(), start.end() - 1), next(start.back());
+  for (const auto& [edge, uses] : this->EdgeUses)
+  {
+    if (valid(edge.first) && valid(edge.second))
+    {
+      next[fill[edge.first]++] = edge.second;
+      next[fill[edge.second]++] = edge.first;
+    }
+  }
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  for (int s : sources)
+  {
+    if (valid(s) && start[s + 1] > start[s] && distance[s] > 0.0)
+    {
+      distance[s] = 0.0;
+      heap.emplace(0.0, s);
+    }
+  }
+  while (!heap.empty())
+  {
+    const auto [d, n] = heap.top();
+    heap.pop();
+    if (d > distance[n])
+    {
+      continue;
+    }
+    for (int k = start[n]; k < start[n + 1]; ++k)
+    {
+      const int m = next[k];
+      const double through = d + (nodes[m] - nodes[n]).norm();
+      if (through < distance[m])
+      {
+        distance[m] = through;
+        heap.emplace(through, m);
+      }
+    }
+  }
+  return distance;
 }
 
 double ShellTopology::Length(const std::vector<Edge>& edges, const std::vector<Point3>& nodes)

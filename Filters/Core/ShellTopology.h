@@ -64,6 +64,11 @@ public:
   /// first node at the end. A node where chains branch ends one chain and starts another.
   static std::vector<std::vector<int>> Chains(const std::vector<Edge>& edges);
 
+  /// Shortest distances along the surface's edges (lengths at @p nodes) from the nearest of
+  /// @p sources to every node; infinite where no source is connected, and for ids no face uses.
+  std::vector<double> DistancesFrom(const std::vector<int>& sources,
+                                    const std::vector<Point3>& nodes) const;
+
   /// Summed length of @p edges.
   static double Length(const std::vector<Edge>& edges, const std::vector<Point3>& nodes);
 

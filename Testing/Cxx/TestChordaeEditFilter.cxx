@@ -625,15 +625,16 @@ int main(int argc, char* argv[])
   CHECK(flail.FreeEdgeP2Height - taut.FreeEdgeP2Height >
         0.5 * (flail.FreeEdgeP2Height - intact.FreeEdgeP2Height));
   CHECK(std::fabs(automatic.FreeEdgeP2Height - intact.FreeEdgeP2Height) < 0.5);
-  // The clinical promise, printed until the solver gets there: the intact valve's P2 already
-  // billows about 3 mm above the annulus in this closure model (its systolic chordae estimate
-  // lets the leaflet belly bulge), so a cut cannot stand out against the 2 mm threshold.
+  // On the continuous leaflet the cut P2 is held by its neighbours' free edge (the promise is
+  // asserted below, with the scallops separated by their clefts).
   const bool flails = value(flail, "ProlapseHeightP2") > 2.0 && value(intact, "ProlapseHeightP2") < 2.0;
   const bool heldBack = value(automatic, "ProlapseHeightP2") < 2.0;
-  std::cout << (flails ? "holds" : "KNOWN SHORTFALL")
-            << ": cutting the P2 chordae of a valve without prolapse gives ProlapseHeightP2 > 2 mm\n"
-            << (flails && heldBack ? "holds" : "KNOWN SHORTFALL")
-            << ": neochordae bring a flail P2 back below 2 mm\n";
+  std::cout << "continuous posterior leaflet: cutting the P2 chordae "
+            << (flails ? "gives" : "does not give") << " ProlapseHeightP2 > 2 mm"
+            << (flails ? (heldBack ? "; neochordae bring it back below 2 mm"
+                                   : "; neochordae do not bring it back")
+                       : "")
+            << "\n";
 
   // With the posterior scallops separated by clefts to half the leaflet's height
   // (ScallopClefts), the cut lets P2 fold back into the atrium on its own: a regurgitant
@@ -655,8 +656,9 @@ int main(int argc, char* argv[])
     std::cout << "normal valve with scallop clefts, " << name << ": ProlapseHeightP2 "
               << value(*closed, "ProlapseHeightP2") << " mm, FreeEdgeHeight "
               << value(*closed, "FreeEdgeHeight") << " mm, orifice "
-              << value(*closed, "RegurgitantOrificeArea") << " mm2, "
-              << value(*closed, "PressureReached") << " mmHg\n";
+              << value(*closed, "RegurgitantOrificeArea") << " mm2, coaptation "
+              << value(*closed, "CoaptationArea") << " mm2, " << value(*closed, "PressureReached")
+              << " mmHg\n";
     CHECK(value(*closed, "Converged") == 1.0 && value(*closed, "PressureReached") == 120.0);
   }
   const double flailOrifice = value(cleftFlail, "RegurgitantOrificeArea");
@@ -664,10 +666,13 @@ int main(int argc, char* argv[])
   CHECK(value(cleftIntact, "RegurgitantOrificeArea") < 5.0);
   CHECK(flailOrifice > 10.0);
   CHECK(value(cleftRepaired, "RegurgitantOrificeArea") < 0.25 * flailOrifice);
-  const bool cleftFlails = value(cleftFlail, "ProlapseHeightP2") > 2.0;
-  std::cout << (cleftFlails ? "holds" : "KNOWN SHORTFALL")
-            << ": with scallop clefts, cutting the P2 chordae gives ProlapseHeightP2 > 2 mm (the"
-               " scallop folds back onto its own atrial side, near the annulus)\n";
+  // The clinical promise, on the leaflet divided into its scallops: the cut P2 flails, everted
+  // into the atrium (its tissue above the annulus plane that faces the atrium carries no
+  // pressure, ClosureSolver.h), and neochordae bring it back below 2 mm.
+  CHECK(value(cleftIntact, "ProlapseHeightP2") < 2.0);
+  CHECK(value(cleftFlail, "ProlapseHeightP2") > 2.0);
+  CHECK(value(cleftFlail, "FreeEdgeHeight") > 2.0);
+  CHECK(value(cleftRepaired, "ProlapseHeightP2") < 2.0);
 
   // Bad input: an error naming the problem, and an empty output.
   mitraltest::MessageCatcher* catcher = mitraltest::MessageCatcher::New();

@@ -3,7 +3,8 @@
 // its Voronoi regions, the hinge's dihedral angle, fast atan2 and diamond-area floor, a cable's
 // tension, a chordal branch point brought to the balance of its cables, a membrane's forces (in
 // equilibrium; the follower pressure −p n A / 3 per corner; the uniaxial Fung force of a stretched
-// square), and contact pushing two close sheets apart.
+// square), the pressure's share on tissue facing the atrium, and contact pushing two close sheets
+// apart.
 #include "TestHarness.h"
 
 #include "BendingHinges.h"
@@ -317,6 +318,81 @@ void TestMembraneForces()
   CHECK_NEAR(stress[0], 1.05 * 1.05 * s11, 1e-9);
 }
 
+/// The pressure's share on tissue facing the atrium above the annulus plane (z = 0, atrium +z,
+/// band 0.5 mm): none on an everted face high above the plane, all of it below the plane, on a
+/// face that looks down or sideways or less than 17° up, and with the unloading off; in between
+/// along both ramps and with a partial weight. And the weights: the quarter of a strip next to
+/// its annulus row keeps the pressure, its free half may shed it.
+void TestAtrialFacingShare()
+{
+  PressureLoad load(0.016);
+  const Point3 up(0, 0, 2), down(0, 0, -2), side(0, 3, 0);
+  const Point3 high(0, 0, 5), low(0, 0, -5);
+  CHECK(load.Share(high, up) == 1.0); // off
+  load.UnloadAtrialFacing = true;
+  load.Band = 0.5;
+  CHECK(load.Share(high, up) == 0.0);
+  CHECK(load.Share(low, up) == 1.0);
+  CHECK(load.Share(high, down) == 1.0);
+  CHECK(load.Share(high, side) == 1.0);
+  const double onset = AtrialFacingOnset;
+  CHECK(load.Share(high, Point3(std::sqrt(1.0 - onset * onset), 0, onset)) == 1.0);
+  // Half-way up the band, looking straight up: 1 − s(1) s(½) = ½; with weight ½: ¾.
+  CHECK_NEAR(load.Share(Point3(0, 0, 0.25), up), 0.5, 1e-12);
+  CHECK_NEAR(load.Share(Point3(0, 0, 0.25), up, 0.5), 0.75, 1e-12);
+  // High above, the facing half-way from the onset to straight up: 1 − s(½) = ½.
+  const double c = 0.5 * (onset + 1.0);
+  CHECK_NEAR(load.Share(high, Point3(std::sqrt(1.0 - c * c), 0, c)), 0.5, 1e-12);
+  CHECK(load.Share(high, up, 0.0) == 1.0);
+  // The tilted plane of a ring or a pose is honoured.
+  load.Atrial = Point3(1, 0, 0);
+  load.Origin = Point3(10, 0, 0);
+  CHECK(load.Share(Point3(12, 0, 0), Point3(3, 0, 0)) == 0.0);
+  CHECK(load.Share(Point3(8, 0, 0), Point3(3, 0, 0)) == 1.0);
+  // A degenerate triangle keeps the whole pressure (its load is zero anyway).
+  CHECK(load.Share(Point3(12, 0, 0), Point3::Zero()) == 1.0);
+
+  // A strip 1 mm wide and 8 mm long in 8 rows of two triangles: annulus row y = 0, free edge
+  // y = 8. Row r (y from r to r + 1) has σ = (r + ½ ± ⅙) / 8 at its two triangles' centres.
+  std::vector<Point3> nodes;
+  for (int r = 0; r <= 8; ++r)
+  {
+    nodes.emplace_back(0.0, r, 0.0);
+    nodes.emplace_back(1.0, r, 0.0);
+  }
+  std::vector<Membrane> strip;
+  for (int r = 0; r < 8; ++r)
+  {
+    Membrane a{}, b{};
+    a.Node[0] = 2 * r, a.Node[1] = 2 * r + 1, a.Node[2] = 2 * r + 3;
+    b.Node[0] = 2 * r, b.Node[1] = 2 * r + 3, b.Node[2] = 2 * r + 2;
+    strip.push_back(a);
+    strip.push_back(b);
+  }
+  const std::vector<double> weights = EversibleWeights(strip, nodes, { 0, 1 }, { 16, 17 });
+  CHECK(weights.size() == strip.size());
+  for (int r = 0; r < 8; ++r)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      const double w = weights[2 * r + k];
+      CHECK(w >= 0.0 && w <= 1.0);
+      if (r < 2)
+      {
+        CHECK(w == 0.0); // σ < 1/4: next to the annulus
+      }
+      if (r >= 4)
+      {
+        CHECK(w == 1.0); // σ > 1/2: the free half
+      }
+    }
+  }
+  CHECK(weights[4] > 0.0 && weights[4] < 1.0 && weights[6] > weights[4]);
+  // Without a free edge, the distance from the annulus over the largest.
+  const std::vector<double> alone = EversibleWeights(strip, nodes, { 0, 1 }, {});
+  CHECK(alone[0] == 0.0 && alone[15] == 1.0);
+}
+
 /// Two parallel squares 0.3 h apart: contact pushes the upper one up and the lower one down.
 void TestContactForces()
 {
@@ -382,6 +458,7 @@ int main()
   TestChordalBranches();
   TestMembraneForces();
   TestMembraneBounds();
+  TestAtrialFacingShare();
   TestContactForces();
   return mitraltest::Finish("TestClosureElements");
 }

@@ -438,6 +438,9 @@ void TestContact()
   m.NodeSets = { { "ANNULUS", edges } };
   m.ElementSets = { { "POSTERIOR", upper }, { "ANTERIOR", lower } };
   o.Tolerance = 1e-3;
+  // No valve: the two sheets face opposite ways, so no annulus plane tells atrium from
+  // ventricle; both carry the whole pressure.
+  o.UnloadAtrialFacing = false;
   const ClosureResult r = SolveClosure(m, o);
   CHECK(r.Error.empty());
   CHECK(r.Converged);

@@ -3,6 +3,7 @@
 #include "ShellTopology.h"
 #include "TestHarness.h"
 
+#include <cmath>
 #include <vector>
 
 namespace
@@ -133,5 +134,27 @@ int main()
   CHECK(group[1] == group[2] && group[2] == group[3] && group[1] != group[5]);
   CHECK(group[7] >= 0 && group[7] != group[5] && group[7] != group[1]);
   CHECK(group[0] == -1 && group[4] == -1 && group[6] == -1);
+
+  // Distances along the edges of a 3 × 2 grid of unit quads from its bottom-left corner: the
+  // grid's edges are axis-parallel, so the distance is |i| + |j|; from two sources, the nearer.
+  const ShellTopology small(Grid(3, 2));
+  const std::vector<Point3> gridNodes = GridNodes(3, 2);
+  const std::vector<double> fromCorner = small.DistancesFrom({ 0 }, gridNodes);
+  CHECK(fromCorner.size() == gridNodes.size());
+  for (int j = 0; j <= 2; ++j)
+  {
+    for (int i = 0; i <= 3; ++i)
+    {
+      CHECK_NEAR(fromCorner[j * 4 + i], i + j, 1e-12);
+    }
+  }
+  const std::vector<double> fromBoth = small.DistancesFrom({ 0, 11 }, gridNodes);
+  CHECK_NEAR(fromBoth[11], 0.0, 1e-12);
+  CHECK_NEAR(fromBoth[3], 2.0, 1e-12); // (3, 0): 2 from (3, 2), 3 from (0, 0)
+  // A node no face uses, or a source out of range: infinite, no crash.
+  std::vector<Point3> extra = gridNodes;
+  extra.emplace_back(9.0, 9.0, 0.0);
+  const std::vector<double> withLoose = small.DistancesFrom({ 0, 12, 99, -1 }, extra);
+  CHECK(std::isinf(withLoose[12]) && withLoose[5] == 2.0);
   return mitraltest::Finish("TestShellTopology");
 }
