@@ -9,10 +9,11 @@
         small bending stiffness; the chordae are tension-only cables; the annulus and the
         papillary tips are held. Prescribed motions left by repair filters (SutureDisplacement,
         AnnulusDisplacement, StitchDisplacement) are applied first, then the pressure rises on
-        the ventricular face, as a follower load, in LoadSteps increments (leaflet tissue above
-        the annulus plane whose ventricular face looks toward the atrium, an everted flail
-        scallop, has atrial blood on both faces and carries none), with contact keeping the
-        leaflets one thickness apart. Each increment is a time step valued by its pressure
+        the ventricular face, as a follower load, in LoadSteps increments, with contact keeping
+        the leaflets one thickness apart. Leaflet tissue above the annulus plane whose
+        ventricular face looks toward the atrium (an everted, flail scallop) has atrial blood on
+        both faces and sheds the pressure: from 17 degrees above the plane, all of it looking
+        straight up, in the free half of the leaflet. Each increment is a time step valued by its pressure
         in mmHg: play the closure with the VCR controls. Output 0 is the closed valve with point
         arrays Displacement, ContactGap and Coapted and cell arrays MembraneStress,
         MembraneStrain and ChordForce; output 1 is a table of CoaptationArea, CoaptationLength,
