@@ -209,8 +209,9 @@ struct ClosureOptions
   /// pushes on the other, so about half that); the penalty stiffens beyond that (see Contact
   /// above). 0 switches contact off.
   double ContactStiffness = 50.0;
-  /// Leaflet tissue above the annulus plane that faces the atrium carries no pressure (see
-  /// Pressure in the file comment); false: the follower load on every leaflet triangle.
+  /// Leaflet tissue above the annulus plane whose ventricular face looks toward the atrium sheds
+  /// the pressure (see Pressure in the file comment); false: the follower load on every leaflet
+  /// triangle.
   bool UnloadAtrialFacing = true;
   /// Threads of the membrane and hinge loops. 0 (the default): the environment variable
   /// MITRALKIT_THREADS when it is a positive integer, else every core, at most one per 1000

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SystolicChordLength.h"
 
+#include "ShellTopology.h"
+
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 
 namespace mitral
@@ -16,54 +16,9 @@ namespace
 /// leaflet.
 std::vector<double> DistanceFromAnnulus(const FEModel& model, const std::vector<int>& annulus)
 {
-  const int n = model.GetNumberOfNodes();
-  std::vector<std::vector<std::pair<int, double>>> edges(static_cast<std::size_t>(n));
-  for (int e = 0; e < model.GetNumberOfElements(); ++e)
-  {
-    if (!IsLeafletKind(model.Kinds[e]))
-    {
-      continue;
-    }
-    const int first = model.Offsets[e], count = model.Offsets[e + 1] - first;
-    for (int k = 0; k < count; ++k)
-    {
-      const int a = model.Connectivity[first + k];
-      const int b = model.Connectivity[first + (k + 1) % count];
-      const double length = (model.Nodes[a] - model.Nodes[b]).norm();
-      edges[a].push_back({ b, length });
-      edges[b].push_back({ a, length });
-    }
-  }
-  std::vector<double> distance(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  for (int id : annulus)
-  {
-    if (!edges[id].empty())
-    {
-      distance[id] = 0.0;
-      queue.push({ 0.0, id });
-    }
-  }
-  while (!queue.empty())
-  {
-    const Entry top = queue.top();
-    queue.pop();
-    if (top.first > distance[top.second])
-    {
-      continue;
-    }
-    for (const auto& edge : edges[top.second])
-    {
-      const double through = top.first + edge.second;
-      if (through < distance[edge.first])
-      {
-        distance[edge.first] = through;
-        queue.push({ through, edge.first });
-      }
-    }
-  }
-  return distance;
+  const ShellTopology leaflets(
+    model.Offsets, model.Connectivity, [&](int e) { return IsLeafletKind(model.Kinds[e]); });
+  return leaflets.DistancesFrom(annulus, model.Nodes);
 }
 
 /// A function of angle known at samples (degrees, any order), interpolated linearly around the
