@@ -660,12 +660,14 @@ struct OrificeSplit
   Point2 Lateral = Point2::UnitY();
 };
 
-/// The raster measures seen along the axis; @p plane holds each node's plane coordinates. The
-/// raster is swept in strips of rows, so that its buffers stay small whatever its size.
+/// The raster measures seen along the axis; @p plane holds each node's plane coordinates. Each
+/// leaflet's projection is dilated by @p touching / 2, so that two leaflets whose mid-surfaces
+/// lie within @p touching of each other leave no orifice between them. The raster is swept in
+/// strips of rows, so that its buffers stay small whatever its size.
 ProjectedVolumes Rasterize(const std::vector<Point3>& plane,
                            const Shells& shells,
                            const std::vector<Point2>& annulus,
-                           double thickness,
+                           double touching,
                            double spacing,
                            const OrificeSplit& split = OrificeSplit())
 {
@@ -690,7 +692,7 @@ ProjectedVolumes Rasterize(const std::vector<Point3>& plane,
     return result;
   }
   double h = std::isfinite(spacing) && spacing > 0.0 ? spacing : DefaultClosureRasterSpacing;
-  const double half = 0.5 * thickness;
+  const double half = 0.5 * touching;
   Point2 origin;
   int columns = 0;
   int rows = 0;
@@ -1472,7 +1474,10 @@ std::vector<ValveMeasure> MeasureWith(const FEModel& deformed,
     split.Centre = centre / static_cast<double>(stitchA.size() + stitchP.size());
     split.Lateral = along;
   }
-  const ProjectedVolumes seen = Rasterize(local, shells, polygon, thickness, rasterSpacing, split);
+  // Leaflets within the coaptation tolerance of touching are coapted (MapContact), and so close
+  // the orifice between them.
+  const ProjectedVolumes seen =
+    Rasterize(local, shells, polygon, thickness + tolerance, rasterSpacing, split);
   rows.push_back({ "RegurgitantOrificeArea", seen.Orifice, "mm2" });
   if (split.Active)
   {

@@ -65,7 +65,8 @@
  *   contact.
  * - RegurgitantOrificeArea [mm2]: seen along the axis, the area inside the projected annulus
  *   polygon (ANNULUS nodes ordered by angle) that no leaflet covers, each leaflet's projection
- *   dilated by t / 2. Raster of spacing `rasterSpacing` (default 0.1 mm, widened to keep at most
+ *   dilated by (t + tolerance) / 2: two leaflets within the tolerance of touching, which are
+ *   coapted, leave no orifice between them. Raster of spacing `rasterSpacing` (default 0.1 mm, widened to keep at most
  *   MaximumClosurePixels pixels), anti-aliased: a pixel's uncovered fraction with respect to one
  *   leaflet comes from its centre's distance to that leaflet's projection, the leaflets combine
  *   as max(0, Σ f − (leaflets − 1)) (exact where two leaflets' edges face each other within a

@@ -303,7 +303,8 @@ void TestClosedBand()
 void TestGaps()
 {
   // Pulled apart by 0.3 mm between the surfaces: a gap map of 0.3 on the bands, no contact, and
-  // an orifice of g L (each band dilated by t/2 leaves exactly the surface gap open).
+  // an orifice of (g - tol) L (each band dilated by (t + tol)/2 leaves the surface gap less the
+  // coaptation tolerance open).
   BandValve open;
   open.Gap = 0.3;
   const FEModel model = open.Build();
@@ -314,7 +315,8 @@ void TestGaps()
   const std::vector<ValveMeasure> rows = mitral::MeasureClosure(model, map);
   Print("0.3 mm gap", rows);
   // Exact along the strip; under a tenth of a pixel (0.01 mm²) at its ends on the annulus.
-  CHECK_NEAR(FindMeasure(rows, "RegurgitantOrificeArea"), 0.3 * open.L, 1e-3);
+  const double tolerance = mitral::CoaptationTolerance(open.T, -1.0);
+  CHECK_NEAR(FindMeasure(rows, "RegurgitantOrificeArea"), (0.3 - tolerance) * open.L, 1e-3);
   CHECK_NEAR(FindMeasure(rows, "CoaptationArea"), 0.0, 1e-12);
   CHECK_NEAR(FindMeasure(rows, "CoaptationLength"), 0.0, 1e-12);
   CHECK(std::isnan(FindMeasure(rows, "CoaptationHeightMean")));
@@ -327,12 +329,12 @@ void TestGaps()
   const ClosureMap wideMap = mitral::MapContact(wideModel, wide.T);
   CHECK(std::isinf(wideMap.ContactGap[wide.Node(0, 20, wide.Ny + 5)])); // beyond t + tol
   CHECK_NEAR(FindMeasure(mitral::MeasureClosure(wideModel, wideMap), "RegurgitantOrificeArea"),
-             1.0 * wide.L,
+             (1.0 - tolerance) * wide.L,
              1e-3);
 
-  // Open only where |x| < 4 mm: two touching runs of 8 mm each, an orifice of g over the
-  // 7 mm of open columns plus wedges in the two cells where the bands close (0.3 mm² in all at
-  // 0.025 mm spacing; 0.1 mm gives 7.296).
+  // Open only where |x| < 4 mm: two touching runs of 8 mm each, an orifice of g - tol over the
+  // 7 mm of open columns plus wedges in the two cells where the bands close (0.23 mm² in all).
+  // The bands' tolerance-wide strip at their rims still closes the orifice.
   BandValve middle;
   middle.Gap = 1.0;
   middle.OpenHalfWidth = 4.0;
@@ -341,7 +343,7 @@ void TestGaps()
   CHECK_NEAR(FindMeasure(partial, "CoaptationLength"), 16.0, 1e-9);
   CHECK_NEAR(FindMeasure(partial, "CoaptationHeightMin"), middle.H, 1e-9);
   CHECK_NEAR(FindMeasure(partial, "CoaptationHeightMax"), middle.H, 1e-9);
-  CHECK_NEAR(FindMeasure(partial, "RegurgitantOrificeArea"), 7.3, 0.02);
+  CHECK_NEAR(FindMeasure(partial, "RegurgitantOrificeArea"), 7.0 * (1.0 - tolerance) + 0.23, 0.02);
   CHECK(FindMeasure(partial, "CoaptationArea") > 16.0 * middle.H - 1e-9);
   CHECK(FindMeasure(partial, "CoaptationArea") < 16.0 * (middle.H + 0.05) + 2.0);
 }

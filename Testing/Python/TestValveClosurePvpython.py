@@ -53,8 +53,10 @@ def main():
     # valve read as prolapse; in this closure model the P2-prolapse sample's long P2 coapts deep
     # against A2 instead of rising above it.
     promises = [
-        ("the normal valve closes (orifice %.2f mm2 < 0.5)" % normal["RegurgitantOrificeArea"],
-         normal["RegurgitantOrificeArea"] < 0.5),
+        # 0 up to the raster's own resolution: a few hundredths of a mm2 where the free edge
+        # turns round at a commissure.
+        ("the normal valve closes (orifice %.3f mm2 < 0.05)" % normal["RegurgitantOrificeArea"],
+         normal["RegurgitantOrificeArea"] < 0.05),
         ("the normal valve coapts (%.1f mm2 > 0)" % normal["CoaptationArea"], normal["CoaptationArea"] > 0.0),
         ("the P2 prolapse valve's P2 rises above 2 mm (%.2f)" % prolapse["ProlapseHeightP2"],
          prolapse["ProlapseHeightP2"] > 2.0),
