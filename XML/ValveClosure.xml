@@ -124,8 +124,8 @@
           default 0.1 gives the pre-transitional stiffness of excised anterior leaflets
           (0.06-0.09 MPa, Krishnamurthy et al., J Biomech 2009), the regime a bent leaflet's
           still-crimped fibres are in. At 1 the folds at the commissures cannot close (a bend
-          radius of about 0.8 mm at 120 mmHg) and leave two slits: 2.5 mm2 of orifice on the
-          normal sample against 0.13 mm2 at 0.1 (README, Valve closure).
+          radius of about 0.8 mm at 120 mmHg) and leave two slits: 1.9 mm2 of orifice on the
+          normal sample against 0.01 mm2 at 0.1 (README, Valve closure).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CoaptationTolerance" command="SetCoaptationTolerance"

@@ -218,6 +218,17 @@ foreach(repair edge_to_edge rupture_p2 neochordae_p2 clefts)
   mitral_requires(ccx.normal_valve_${repair} ccx)
 endforeach()
 mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
+# ValveClosure beside ccx on the normal sample's own deck at 30 mmHg (Yeoh, traced chordae, no
+# contact): both reach the pressure, and the leaflets lie within 2 mm RMS of each other (a
+# regression bound on the gap the README's table measures, not the 0.5 mm target).
+set(versus_dir "${CMAKE_CURRENT_BINARY_DIR}/closure_vs_ccx")
+mitral_python_test(ccx.ClosureVsCcx
+  COMMAND sh -c "rm -rf '${versus_dir}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/closure_vs_ccx.py' --out '${versus_dir}' --cases normal_valve --fractions 0.25 --max-rms 2.0 && echo PASSED"
+  ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}"
+  TIMEOUT 600)
+set_tests_properties(ccx.ClosureVsCcx PROPERTIES LABELS ccx)
+mitral_requires(ccx.ClosureVsCcx ccx)
+mitral_writes_decks(ccx.ClosureVsCcx "${versus_dir}/normal_valve_0.25/job.inp")
 set(reader_dir "${CMAKE_CURRENT_BINARY_DIR}/reader_check")
 mitral_python_test(ccx.ResultsReader
   COMMAND sh -c "rm -rf '${reader_dir}' && '${PVPYTHON}' '${here}/TestCalculixReader.py' '${reader_dir}'"

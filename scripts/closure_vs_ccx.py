@@ -1,0 +1,201 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""ValveClosure beside ccx on the same mesh: the sample valves' CalculiX decks solved by ccx and
+closed by ValveClosure with the deck's own law and chordae lengths, one table row per valve and
+pressure.
+
+    PYTHONPATH=build/lib/python /usr/bin/python3 scripts/closure_vs_ccx.py --out OUT
+        [--cases normal_valve,p2_prolapse,dilated_annulus] [--fractions 0.25,1.0]
+        [--threads 2] [--timeout 600] [--max-rms MM]
+
+Each valve is PointCloudToLeaflet and ChordaeGenerator at their defaults (papillary tips from
+the sample's sidecar). Its CalculiX deck (AbaqusWriter, Dialect CalculiX, the pressure step
+ramped to the given fraction of 120 mmHg, everything else at its default: Yeoh leaflets, B31
+chordae, the weak grounded springs, no contact) is solved by `ccx -i` in OUT/CASE_FRACTION.
+ValveClosure closes the same valve with MaterialLaw Yeoh (the deck's constants),
+ChordaeRestLength Traced (the deck's chordae lengths) and the same peak pressure. The row
+compares the two deformed leaflets node by node (both keep the mesh's node order: ccx's node
+n is point n - 1): the root mean square and the largest distance, the mean displacement of each,
+and ValveMetrics' closure rows on the ccx result (the valve's points moved by ccx's
+displacements) beside ValveClosure's own. The table goes to stdout and to OUT/closure_vs_ccx.md;
+the exit status counts the rows where either solver stopped short or, with --max-rms, the RMS
+distance exceeds MM.
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import cohort  # noqa: E402  (the filters' messages, the sidecar)
+from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline  # noqa: E402
+
+ROOT = os.path.dirname(HERE)
+PEAK = 120.0  # mmHg, the decks' and ValveClosure's default peak systolic pressure
+
+
+def table(data):
+    """{Measure: Value} of a ValveMetrics / ValveClosure table."""
+    return {data.GetValueByName(r, "Measure").ToString(): data.GetValueByName(r, "Value").ToDouble()
+            for r in range(data.GetNumberOfRows())}
+
+
+def build(filters, case):
+    messages = cohort.Messages()
+    path = os.path.join(ROOT, "Data", case + ".csv")
+    sidecar = cohort.read_sidecar(path)
+    leaflet = cohort.new_filter(filters, messages, "PointCloudToLeaflet")
+    leaflet.SetInputData(cohort.read_cloud(messages, path))
+    messages.update(leaflet, "PointCloudToLeaflet")
+    chordae = cohort.new_filter(filters, messages, "ChordaeGenerator")
+    chordae.SetInputConnection(leaflet.GetOutputPort(0))
+    if "papillary_muscle_1" in sidecar:
+        chordae.SetAutoPlacePapillaryMuscles(False)
+        chordae.SetPapillaryMuscle1(*[float(v) for v in sidecar["papillary_muscle_1"]])
+        chordae.SetPapillaryMuscle2(*[float(v) for v in sidecar["papillary_muscle_2"]])
+    messages.update(chordae, "ChordaeGenerator")
+    return chordae.GetOutput()
+
+
+def solve_ccx(filters, valve, folder, fraction, threads, timeout):
+    """(ccx's node positions, or None, its status text, seconds)."""
+    os.makedirs(folder, exist_ok=True)
+    messages = cohort.Messages()
+    writer = cohort.new_filter(filters, messages, "AbaqusWriter")
+    writer.SetInputData(valve)
+    writer.SetFileName(os.path.join(folder, "job.inp"))
+    writer.SetDialect(1)
+    writer.SetCalculixPressureFraction(fraction)
+    writer.Write()
+    messages.check("AbaqusWriter")
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    started = time.perf_counter()
+    try:
+        run = subprocess.run(["ccx", "-i", "job"], cwd=folder, env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.STDOUT, text=True, timeout=timeout)
+        log = run.stdout
+    except subprocess.TimeoutExpired:
+        return None, "stopped at the %d s limit" % timeout, time.perf_counter() - started
+    seconds = time.perf_counter() - started
+    errors = [line.strip() for line in log.splitlines() if "*ERROR" in line]
+    if "Job finished" not in log:
+        return None, errors[-1] if errors else "no 'Job finished'", seconds
+    reader = filters.vtkCalculixResultsReader()
+    reader.SetFileName(os.path.join(folder, "job.frd"))
+    reader.UpdateInformation()
+    steps = reader.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    if steps:
+        reader.UpdateTimeStep(steps[-1])  # the end of the pressure step
+    else:
+        reader.Update()
+    result = reader.GetOutput()
+    ids = result.GetPointData().GetArray("NodeId")
+    u = result.GetPointData().GetArray("Displacement")
+    positions = [None] * valve.GetNumberOfPoints()
+    for k in range(result.GetNumberOfPoints()):
+        n = int(ids.GetTuple1(k)) - 1
+        if 0 <= n < len(positions):
+            x = valve.GetPoint(n)
+            d = u.GetTuple3(k)
+            positions[n] = (x[0] + d[0], x[1] + d[1], x[2] + d[2])
+    return positions, "Job finished", seconds
+
+
+def close(filters, valve, pressure):
+    messages = cohort.Messages()
+    closure = cohort.new_filter(filters, messages, "ValveClosure")
+    closure.SetInputData(valve)
+    closure.SetPeakPressure(pressure)
+    closure.SetMaterialLaw(1)  # Yeoh (ValveClosure.xml)
+    closure.SetChordaeRestLength(0)  # Traced
+    messages.update(closure, "ValveClosure")
+    return closure.GetOutputDataObject(0), table(closure.GetOutputDataObject(1))
+
+
+def metrics_at(filters, valve, positions):
+    """ValveMetrics' rows of @p valve with its points at @p positions."""
+    moved = valve.NewInstance()
+    moved.DeepCopy(valve)
+    points = vtkPoints()
+    points.SetNumberOfPoints(len(positions))
+    for n, p in enumerate(positions):
+        points.SetPoint(n, p if p is not None else valve.GetPoint(n))
+    moved.SetPoints(points)
+    messages = cohort.Messages()
+    metrics = cohort.new_filter(filters, messages, "ValveMetrics")
+    metrics.SetInputData(moved)
+    messages.update(metrics, "ValveMetrics")
+    return table(metrics.GetOutput())
+
+
+def leaflet_nodes(valve):
+    nodes = set()
+    for c in range(valve.GetNumberOfCells()):
+        cell = valve.GetCell(c)
+        if cell.GetNumberOfPoints() >= 3:
+            nodes.update(cell.GetPointId(k) for k in range(cell.GetNumberOfPoints()))
+    return sorted(nodes)
+
+
+def distance(a, b):
+    return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--cases", default="normal_valve,p2_prolapse,dilated_annulus")
+    parser.add_argument("--fractions", default="0.25,1.0")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--timeout", type=int, default=600)
+    parser.add_argument("--max-rms", type=float, default=math.inf,
+                        help="count a row whose RMS distance exceeds this (mm) as a failure")
+    args = parser.parse_args()
+    from mitralkit import MitralKitFilters as filters
+    header = ("| valve | mmHg | ccx | ccx s | RMS distance mm | largest mm | mean displacement: "
+              "ValveClosure, ccx mm | orifice: ValveClosure, ccx mm2 | coaptation: ValveClosure, ccx mm2 |")
+    lines = [header, "|" + "---|" * 9]
+    print(header, flush=True)
+    failures = 0
+    for case in args.cases.split(","):
+        valve = build(filters, case)
+        nodes = leaflet_nodes(valve)
+        for fraction in [float(f) for f in args.fractions.split(",")]:
+            pressure = PEAK * fraction
+            folder = os.path.join(args.out, "%s_%g" % (case, fraction))
+            positions, status, seconds = solve_ccx(filters, valve, folder, fraction, args.threads,
+                                                   args.timeout)
+            closed, rows = close(filters, valve, pressure)
+            cells = ["%s" % case, "%.0f" % pressure, status, "%.0f" % seconds]
+            if positions is None or rows.get("Converged", 0.0) != 1.0:
+                failures += 1
+                cells += ["–"] * 5
+                if rows.get("Converged", 0.0) != 1.0:
+                    cells[2] += "; ValveClosure stopped at %.1f mmHg" % rows.get("PressureReached", 0.0)
+            else:
+                gaps = [distance(closed.GetPoint(n), positions[n]) for n in nodes]
+                ours = sum(distance(closed.GetPoint(n), valve.GetPoint(n)) for n in nodes) / len(nodes)
+                theirs = sum(distance(positions[n], valve.GetPoint(n)) for n in nodes) / len(nodes)
+                measured = metrics_at(filters, valve, positions)
+                rms = math.sqrt(sum(g * g for g in gaps) / len(gaps))
+                failures += 0 if rms <= args.max_rms else 1
+                cells += ["%.2f" % rms, "%.2f" % max(gaps),
+                          "%.2f, %.2f" % (ours, theirs),
+                          "%.1f, %.1f" % (rows["RegurgitantOrificeArea"], measured["RegurgitantOrificeArea"]),
+                          "%.1f, %.1f" % (rows["CoaptationArea"], measured["CoaptationArea"])]
+            line = "| " + " | ".join(cells) + " |"
+            lines.append(line)
+            print(line, flush=True)
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "closure_vs_ccx.md"), "w") as handle:
+        handle.write("\n".join(lines) + "\n")
+    return failures
+
+
+if __name__ == "__main__":
+    sys.exit(main())
