@@ -102,9 +102,9 @@
         number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          Weight of the smoothing of the traced grid before the splines (dimensionless: the
-          squared second differences along columns and rows against the squared distances to the
-          traced points). 0 interpolates every traced point exactly, as the thesis did; 0.1 to 1
+          Weight of the smoothing of the traced grid before the splines (dimensionless: a quarter
+          of it on the squared third differences along columns and rows, against the squared
+          distances to the traced points, so that a curved leaflet does not shrink). 0 interpolates every traced point exactly, as the thesis did; 0.1 to 1
           remove tracing noise and the small folds it makes near the free edge. TraceResidual
           (field data) reports the largest distance from a traced point to the surface.
         </Documentation>

@@ -100,37 +100,37 @@ PointCloud SmoothPointCloud(const PointCloud& cloud, double smoothing)
   }
   const int n = columns * rows;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(n) * 9);
+  entries.reserve(static_cast<std::size_t>(n) * 33);
   for (int k = 0; k < n; ++k)
   {
     entries.emplace_back(k, k, 1.0);
   }
-  // s · DᵀD for one second difference (a, b, c) with weights (1, −2, 1).
-  auto addDifference = [&](int a, int b, int c)
+  // (s / 4) · DᵀD for one third difference (a, b, c, d) with weights (−1, 3, −3, 1).
+  auto addDifference = [&](int a, int b, int c, int d)
   {
-    const int ids[3] = { a, b, c };
-    const double w[3] = { 1.0, -2.0, 1.0 };
-    for (int x = 0; x < 3; ++x)
+    const int ids[4] = { a, b, c, d };
+    const double w[4] = { -1.0, 3.0, -3.0, 1.0 };
+    for (int x = 0; x < 4; ++x)
     {
-      for (int y = 0; y < 3; ++y)
+      for (int y = 0; y < 4; ++y)
       {
-        entries.emplace_back(ids[x], ids[y], smoothing * w[x] * w[y]);
+        entries.emplace_back(ids[x], ids[y], 0.25 * smoothing * w[x] * w[y]);
       }
     }
   };
   for (int c = 0; c < columns; ++c)
   {
-    for (int r = 1; r + 1 < rows; ++r)
+    for (int r = 0; r + 3 < rows; ++r)
     {
-      addDifference(c * rows + r - 1, c * rows + r, c * rows + r + 1);
+      addDifference(c * rows + r, c * rows + r + 1, c * rows + r + 2, c * rows + r + 3);
     }
   }
   for (int r = 0; r < rows; ++r)
   {
     for (int c = 0; c < columns; ++c)
     {
-      addDifference(((c + columns - 1) % columns) * rows + r, c * rows + r,
-                    ((c + 1) % columns) * rows + r);
+      addDifference(c * rows + r, ((c + 1) % columns) * rows + r,
+                    ((c + 2) % columns) * rows + r, ((c + 3) % columns) * rows + r);
     }
   }
   Eigen::SparseMatrix<double> system(n, n);

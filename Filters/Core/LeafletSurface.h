@@ -6,9 +6,12 @@
  *
  * Method (after Gade 2014, §3.3.1, with chord-length parameters):
  *  0. optionally (Smoothing > 0) the traced grid is smoothed first: the points q minimise
- *     Σ|q − p|² + s·(Σ|Δ²_radial q|² + Σ|Δ²_circumferential q|²), second differences taken along
- *     the columns and periodically around the rows (a discrete tensor-product smoothing spline;
- *     s is dimensionless, so the result scales with the valve);
+ *     Σ|q − p|² + (s/4)·(Σ|Δ³_radial q|² + Σ|Δ³_circumferential q|²), third differences taken
+ *     along the columns and periodically around the rows (a discrete tensor-product smoothing
+ *     spline; s is dimensionless, so the result scales with the valve). Third differences leave
+ *     a locally quadratic surface, such as the annulus's circle or a leaflet's curve, all but
+ *     untouched, where second differences shrink it; s/4 damps point-to-point noise (the
+ *     highest frequency, |Δ³|² = 64 against |Δ²|² = 16) as s does with second differences;
  *  1. each input column c (R points, annulus → free edge) gets an open natural cubic spline;
  *  2. each node row gets a periodic cubic spline through one point per column.
  * Where the nodes go:

@@ -36,7 +36,7 @@ namespace
 {
 constexpr int Columns = 36;
 constexpr int Rows = 10;
-constexpr double NoisySmoothing = 0.3; ///< as TestValveFamily meshes the noisy members
+constexpr double NoisySmoothing = mitraltest::FamilyNoisySmoothing; ///< as TestValveFamily meshes the noisy members
 constexpr double Bound = 1.0;          ///< mm, both ways between the two leaflet surfaces
 constexpr double Target = 0.1;         ///< mm, the figure aimed at (printed)
 constexpr double MinimumAngle = 15.0;  ///< degrees

@@ -34,9 +34,8 @@
 
 namespace
 {
-/// Smoothing of the noisy members (as in TestValveFamily: the documented range for 0.1–0.3 mm
-/// tracing noise).
-constexpr double NoisySmoothing = 0.3;
+/// Smoothing of the noisy members, as TestValveFamily meshes them (ValveFamily.h).
+constexpr double NoisySmoothing = mitraltest::FamilyNoisySmoothing;
 /// Penetration allowed: a node may come this fraction of the thickness closer to an opposing
 /// mid-surface than one thickness. The penalty costs 2 % of h where the contact pressure equals
 /// the peak pressure; where a free edge is pinched between the other leaflet and its chordae the

@@ -26,18 +26,16 @@ using mitraltest::FieldValue;
 
 namespace
 {
-/// Smoothing used on the noisy members (the documented range for 0.1–0.3 mm tracing noise).
-double NoisySmoothing = 0.3;
+/// Smoothing used on the noisy members (ValveFamily.h; a second argument replaces it).
+double NoisySmoothing = mitraltest::FamilyNoisySmoothing;
 
 /// Checks that these members do not meet yet, each with what limits it. They are measured and
 /// printed, not asserted; every other check of every member is asserted.
 const std::map<std::string, std::set<std::string>> KnownShortfalls = {
   // A 6 mm, narrow A2 hump traced with 0.1 mm noise: interpolated as traced, the noise folds
-  // the hump's cells; smoothed enough to unfold them, the hump itself is flattened (anterior
-  // area 5.5 % short).
+  // the hump's cells (and adds 4 % of anterior area); smoothed enough to unfold them, the hump
+  // itself is flattened (anterior area 4.1 % short).
   { "p02_prolapse_A2_48x12", { "area" } },
-  // 0.15 mm noise moves both commissures, by 2.1 and 3.5 degrees: anterior area 3.03 % off.
-  { "x02_noisy_fold_36x12", { "area" } },
 };
 
 /// Asserts @p ok unless @p check is a known shortfall of @p valve, which is only reported.

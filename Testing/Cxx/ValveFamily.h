@@ -20,6 +20,10 @@
 
 namespace mitraltest
 {
+/// PointCloudToLeaflet's Smoothing on the family's noisy members (0.1–0.3 mm tracing noise):
+/// the middle of the documented 0.1–1, enough to smooth the folds of every folded member.
+constexpr double FamilyNoisySmoothing = 0.6;
+
 struct FamilyValve
 {
   std::string Name;
