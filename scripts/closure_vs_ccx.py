@@ -52,14 +52,7 @@ def build(filters, case):
     leaflet = cohort.new_filter(filters, messages, "PointCloudToLeaflet")
     leaflet.SetInputData(cohort.read_cloud(messages, path))
     messages.update(leaflet, "PointCloudToLeaflet")
-    chordae = cohort.new_filter(filters, messages, "ChordaeGenerator")
-    chordae.SetInputConnection(leaflet.GetOutputPort(0))
-    if "papillary_muscle_1" in sidecar:
-        chordae.SetAutoPlacePapillaryMuscles(False)
-        chordae.SetPapillaryMuscle1(*[float(v) for v in sidecar["papillary_muscle_1"]])
-        chordae.SetPapillaryMuscle2(*[float(v) for v in sidecar["papillary_muscle_2"]])
-    messages.update(chordae, "ChordaeGenerator")
-    return chordae.GetOutput()
+    return cohort.chordae_generator(filters, messages, leaflet, sidecar).GetOutput()
 
 
 def solve_ccx(filters, valve, folder, fraction, threads, timeout):

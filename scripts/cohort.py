@@ -248,6 +248,19 @@ def read_sidecar(cloud_path):
     return sidecar
 
 
+def chordae_generator(filters, messages, source, sidecar):
+    """ChordaeGenerator on @p source's first output, updated, with the papillary tips of the
+    @p sidecar when it gives them (else placed automatically)."""
+    chordae = new_filter(filters, messages, "ChordaeGenerator")
+    chordae.SetInputConnection(source.GetOutputPort(0))
+    if "papillary_muscle_1" in sidecar:
+        chordae.SetAutoPlacePapillaryMuscles(False)
+        chordae.SetPapillaryMuscle1(*[float(v) for v in sidecar["papillary_muscle_1"]])
+        chordae.SetPapillaryMuscle2(*[float(v) for v in sidecar["papillary_muscle_2"]])
+    messages.update(chordae, "ChordaeGenerator")
+    return chordae
+
+
 def read_cloud(messages, path):
     from vtkmodules.vtkIOInfovis import vtkDelimitedTextReader
     if os.path.getsize(path) == 0:
@@ -297,14 +310,7 @@ def run_case(filters, cloud_path, procedure_name, args, resolution):
             algorithm.SetInputConnection(source.GetOutputPort(0))
             messages.update(algorithm, match.group(0))
             source = algorithm
-    chordae = new_filter(filters, messages, "ChordaeGenerator")
-    chordae.SetInputConnection(source.GetOutputPort(0))
-    if "papillary_muscle_1" in sidecar:
-        chordae.SetAutoPlacePapillaryMuscles(False)
-        chordae.SetPapillaryMuscle1(*[float(v) for v in sidecar["papillary_muscle_1"]])
-        chordae.SetPapillaryMuscle2(*[float(v) for v in sidecar["papillary_muscle_2"]])
-    messages.update(chordae, "ChordaeGenerator")
-    source = chordae
+    source = chordae_generator(filters, messages, source, sidecar)
     for step, function, match in [s for s in steps if s[0] == "valve"]:
         algorithm = function(filters, messages, match)
         algorithm.SetInputConnection(source.GetOutputPort(0))
