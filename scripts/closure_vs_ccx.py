@@ -9,9 +9,10 @@ pressure.
         [--threads 2] [--timeout 600] [--max-rms MM]
 
 Each valve is PointCloudToLeaflet and ChordaeGenerator at their defaults (papillary tips from
-the sample's sidecar). Its CalculiX deck (AbaqusWriter, Dialect CalculiX, the pressure step
-ramped to the given fraction of 120 mmHg, everything else at its default: Yeoh leaflets, B31
-chordae, the weak grounded springs, no contact) is solved by `ccx -i` in OUT/CASE_FRACTION.
+the sample's sidecar), built as the repair plan builds it (plan_repair.build_valve). Its
+CalculiX deck (AbaqusWriter, Dialect CalculiX, the pressure step ramped to the given fraction
+of 120 mmHg, everything else at its default: Yeoh leaflets, B31 chordae, the weak grounded
+springs, no contact) is solved by `ccx -i` in OUT/CASE_FRACTION.
 ValveClosure closes the same valve with MaterialLaw Yeoh (the deck's constants),
 ChordaeRestLength Traced (the deck's chordae lengths) and the same peak pressure. The row
 compares the two deformed leaflets node by node (both keep the mesh's node order: ccx's node
@@ -31,28 +32,14 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
-import cohort  # noqa: E402  (the filters' messages, the sidecar)
+import cohort  # noqa: E402  (the filters' messages, the measures)
+import plan_repair  # noqa: E402  (the valve, built as the repair plan builds it)
 from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline  # noqa: E402
 
 ROOT = os.path.dirname(HERE)
 PEAK = 120.0  # mmHg, the decks' and ValveClosure's default peak systolic pressure
-
-
-def table(data):
-    """{Measure: Value} of a ValveMetrics / ValveClosure table."""
-    return {data.GetValueByName(r, "Measure").ToString(): data.GetValueByName(r, "Value").ToDouble()
-            for r in range(data.GetNumberOfRows())}
-
-
-def build(filters, case):
-    messages = cohort.Messages()
-    path = os.path.join(ROOT, "Data", case + ".csv")
-    sidecar = cohort.read_sidecar(path)
-    leaflet = cohort.new_filter(filters, messages, "PointCloudToLeaflet")
-    leaflet.SetInputData(cohort.read_cloud(messages, path))
-    messages.update(leaflet, "PointCloudToLeaflet")
-    return cohort.chordae_generator(filters, messages, leaflet, sidecar).GetOutput()
+RESOLUTION = (120, 15)  # PointCloudToLeaflet's default mesh
 
 
 def solve_ccx(filters, valve, folder, fraction, threads, timeout):
@@ -107,7 +94,7 @@ def close(filters, valve, pressure):
     closure.SetMaterialLaw(1)  # Yeoh (ValveClosure.xml)
     closure.SetChordaeRestLength(0)  # Traced
     messages.update(closure, "ValveClosure")
-    return closure.GetOutputDataObject(0), table(closure.GetOutputDataObject(1))
+    return closure.GetOutputDataObject(0), cohort.measures(closure.GetOutputDataObject(1))
 
 
 def metrics_at(filters, valve, positions):
@@ -123,7 +110,7 @@ def metrics_at(filters, valve, positions):
     metrics = cohort.new_filter(filters, messages, "ValveMetrics")
     metrics.SetInputData(moved)
     messages.update(metrics, "ValveMetrics")
-    return table(metrics.GetOutput())
+    return cohort.measures(metrics.GetOutput())
 
 
 def leaflet_nodes(valve):
@@ -156,7 +143,8 @@ def main():
     print(header, flush=True)
     failures = 0
     for case in args.cases.split(","):
-        valve = build(filters, case)
+        valve = plan_repair.build_valve(filters, os.path.join(ROOT, "Data", case + ".csv"),
+                                        RESOLUTION).valve
         nodes = leaflet_nodes(valve)
         for fraction in [float(f) for f in args.fractions.split(",")]:
             pressure = PEAK * fraction

@@ -248,16 +248,27 @@ def read_sidecar(cloud_path):
     return sidecar
 
 
-def chordae_generator(filters, messages, source, sidecar):
-    """ChordaeGenerator on @p source's first output, updated, with the papillary tips of the
-    @p sidecar when it gives them (else placed automatically)."""
+def measures(table):
+    """{Measure: Value} of a ValveMetrics or ValveClosure table (vtkTable), in its row order."""
+    return {table.GetValueByName(r, "Measure").ToString(): table.GetValueByName(r, "Value").ToDouble()
+            for r in range(table.GetNumberOfRows())}
+
+
+def sidecar_tips(sidecar):
+    """The two papillary tips [[x, y, z], [x, y, z]] the sidecar gives (read_sidecar checks that
+    it gives both or neither), else None."""
+    if "papillary_muscle_1" not in sidecar:
+        return None
+    return [[float(v) for v in sidecar[key]] for key in ("papillary_muscle_1", "papillary_muscle_2")]
+
+
+def new_chordae(filters, messages, tips):
+    """A ChordaeGenerator (not connected) at @p tips, or placing its tips itself when None."""
     chordae = new_filter(filters, messages, "ChordaeGenerator")
-    chordae.SetInputConnection(source.GetOutputPort(0))
-    if "papillary_muscle_1" in sidecar:
+    if tips:
         chordae.SetAutoPlacePapillaryMuscles(False)
-        chordae.SetPapillaryMuscle1(*[float(v) for v in sidecar["papillary_muscle_1"]])
-        chordae.SetPapillaryMuscle2(*[float(v) for v in sidecar["papillary_muscle_2"]])
-    messages.update(chordae, "ChordaeGenerator")
+        chordae.SetPapillaryMuscle1(*tips[0])
+        chordae.SetPapillaryMuscle2(*tips[1])
     return chordae
 
 
@@ -310,7 +321,10 @@ def run_case(filters, cloud_path, procedure_name, args, resolution):
             algorithm.SetInputConnection(source.GetOutputPort(0))
             messages.update(algorithm, match.group(0))
             source = algorithm
-    source = chordae_generator(filters, messages, source, sidecar)
+    chordae = new_chordae(filters, messages, sidecar_tips(sidecar))
+    chordae.SetInputConnection(source.GetOutputPort(0))
+    messages.update(chordae, "ChordaeGenerator")
+    source = chordae
     for step, function, match in [s for s in steps if s[0] == "valve"]:
         algorithm = function(filters, messages, match)
         algorithm.SetInputConnection(source.GetOutputPort(0))
@@ -334,9 +348,8 @@ def run_case(filters, cloud_path, procedure_name, args, resolution):
     metrics = new_filter(filters, messages, "ValveMetrics")
     metrics.SetInputConnection(source.GetOutputPort(0))
     messages.update(metrics, "ValveMetrics")
-    table = metrics.GetOutput()
-    for r in range(table.GetNumberOfRows()):
-        row[table.GetValueByName(r, "Measure").ToString()] = "%.6g" % table.GetValueByName(r, "Value").ToDouble()
+    for name, value in measures(metrics.GetOutput()).items():
+        row[name] = "%.6g" % value
     if not args.no_closure:
         # Does it close? ValveClosure at full pressure; its rows as closed.<Measure>.
         closed = new_filter(filters, messages, "ValveClosure")
@@ -345,11 +358,9 @@ def run_case(filters, cloud_path, procedure_name, args, resolution):
         sink = getattr(args, "closed_sink", None)
         if sink is not None:  # a caller that keeps the closed valve (plan_repair.py)
             sink(closed.GetOutputDataObject(0))
-        table = closed.GetOutputDataObject(1)
-        for r in range(table.GetNumberOfRows()):
-            name = table.GetValueByName(r, "Measure").ToString()
+        for name, value in measures(closed.GetOutputDataObject(1)).items():
             if name != "SolveTime":
-                row["closed." + name] = "%.6g" % table.GetValueByName(r, "Value").ToDouble()
+                row["closed." + name] = "%.6g" % value
     row["status"] = DONE
     row["error"] = ""
     row["warnings"] = " ".join(messages.warnings)

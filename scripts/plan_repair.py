@@ -163,15 +163,6 @@ def input_kind(data):
     return "leaflet"
 
 
-def new_chordae(filters, messages, tips):
-    chordae = cohort.new_filter(filters, messages, "ChordaeGenerator")
-    if tips:
-        chordae.SetAutoPlacePapillaryMuscles(False)
-        chordae.SetPapillaryMuscle1(*tips[0])
-        chordae.SetPapillaryMuscle2(*tips[1])
-    return chordae
-
-
 def build_valve(filters, source, resolution):
     """The Valve for @p source: a cloud file (CSV with an optional NAME.json sidecar) or a
     data object (a cloud table or point set, a leaflet, a valve with chordae)."""
@@ -186,9 +177,7 @@ def build_valve(filters, source, resolution):
     if kind is None:
         raise cohort.CaseError("the plan needs a point cloud, a leaflet or a valve with chordae, "
                                "not a %s" % (source.GetClassName() if source else "missing input"))
-    tips = None
-    if "papillary_muscle_1" in sidecar:
-        tips = [[float(v) for v in sidecar[key]] for key in ("papillary_muscle_1", "papillary_muscle_2")]
+    tips = cohort.sidecar_tips(sidecar)
     if kind == "cloud":
         leaflet = cohort.new_filter(filters, messages, "PointCloudToLeaflet")
         leaflet.SetInputData(source)
@@ -205,7 +194,7 @@ def build_valve(filters, source, resolution):
         if all(a is not None and a.GetNumberOfTuples() for a in found):
             tips = [list(a.GetTuple3(0)) for a in found]  # the valve's own tips, kept after a resection
         return Valve(kind, source, source, tips, name)
-    chordae = new_chordae(filters, messages, tips)
+    chordae = cohort.new_chordae(filters, messages, tips)
     chordae.SetInputData(source)
     messages.update(chordae, "ChordaeGenerator")
     return Valve(kind, source, chordae.GetOutput(), tips, name)
@@ -234,10 +223,9 @@ def producer(data):
 
 
 def table_rows(table, prefix, row):
-    for r in range(table.GetNumberOfRows()):
-        name = table.GetValueByName(r, "Measure").ToString()
+    for name, value in cohort.measures(table).items():
         if name != "SolveTime":
-            row[prefix + name] = "%.6g" % table.GetValueByName(r, "Value").ToDouble()
+            row[prefix + name] = "%.6g" % value
 
 
 def close_candidate(filters, valve, name, load_steps=LOAD_STEPS):
@@ -259,7 +247,7 @@ def close_candidate(filters, valve, name, load_steps=LOAD_STEPS):
                 messages.update(algorithm, match.group(0))
                 source = algorithm
         if leaflet_steps:
-            chordae = new_chordae(filters, messages, valve.tips)
+            chordae = cohort.new_chordae(filters, messages, valve.tips)
             chordae.SetInputConnection(source.GetOutputPort(0))
             messages.update(chordae, "ChordaeGenerator")
             source = chordae

@@ -225,9 +225,8 @@ inline void MembraneForce(Membrane& mem,
   const Point3 p0 = f0 * r.S11 + f1 * r.S12;
   const Point3 p1 = f0 * r.S12 + f1 * r.S22;
   const Point3 area2 = d1.cross(d2); // twice the area vector, ventricular normal
-  const double share = pressureLoad.UnloadAtrialFacing && eversible > 0.0
-                         ? pressureLoad.Share(x0 + (d1 + d2) / 3.0, area2, eversible)
-                         : 1.0;
+  const double share =
+    eversible > 0.0 ? pressureLoad.Share(x0 + (d1 + d2) / 3.0, area2, eversible) : 1.0;
   const Point3 load = area2 * (-pressure * share / 6.0);
   const Point3 g1 = (p0 * mem.Inv[0] + p1 * mem.Inv[1]) * mem.Volume;
   const Point3 g2 = (p0 * mem.Inv[2] + p1 * mem.Inv[3]) * mem.Volume;
