@@ -26,7 +26,9 @@ Model.
   length.  Each column stays in its own half-plane at radius > 0: one closed
   surface, no seam, no self-intersection.
 * P2 prolapse: w = 1 within 30 deg of pi, a C2 quintic smoothstep to 0 at
-  70 deg; L -> (1 - w) L + w 17 mm and beta -> (1 - w) 1 mm + w 3 mm.
+  70 deg; L -> (1 - w) L + w 17 mm and beta -> (1 - w) 1 mm + w 5 mm: enough
+  billow that the closed valve's P2 rises above the 2 mm of clinical prolapse
+  (ValveClosure, 120 mmHg, default chordae).
 * Papillary tips: below the commissures, moved inward to y = +-0.6 b and
   posteriorly to x = -0.3 a (the muscles stand off the posterolateral wall,
   not under the anterior leaflet), at the depth below the mean annulus height
@@ -79,7 +81,7 @@ RANGES = {
     "dilated_annulus": dict(NORMAL_RANGES, ap=(34, 38), cd=(40, 44), saddle=(4, 5)),
     "p2_prolapse": dict(NORMAL_RANGES, posterior=(16, 18)),
 }
-PROLAPSE = dict(inner=np.radians(30.0), outer=np.radians(70.0), height=17.0, billow=3.0)
+PROLAPSE = dict(inner=np.radians(30.0), outer=np.radians(70.0), height=17.0, billow=5.0)
 
 
 def _params(case):

@@ -1,8 +1,8 @@
 """ValveClosure in pvpython: the three samples and a P2 resection reach full pressure with
 every output array, every load step is a time step, the dilated valve leaks more than the
-normal one, the normal valve leaves under 0.5 mm2 open (more than twice that at ten times the
-bending rigidity), and bad input gives an error and an empty output. What the samples' names promise
-(closure, P2 prolapse, less coaptation when dilated) is printed, holds or shortfall."""
+normal one, and bad input gives an error and an empty output. The samples behave as their names
+say: the normal valve closes (orifice < 0.05 mm2) and does not prolapse, the P2-prolapse valve's
+P2 alone rises above 2 mm and the P2 resection lowers it, the dilated valve coapts less."""
 import os
 import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -47,11 +47,10 @@ def main():
         check(field(half, "Pressure") == 60.0, "%s: the 60 mmHg step shows %s" % (case, field(half, "Pressure")))
 
     normal, prolapse, dilated = (results[c] for c in ("normal_valve", "p2_prolapse", "dilated_annulus"))
-    # What the samples' names promise, printed as holds or as a known shortfall (and asserted
-    # once they hold). Prolapse is read as long-axis views read it (above the anterior-posterior
-    # hinge chord), so the saddle's low commissures no longer make every segment of the normal
-    # valve read as prolapse; in this closure model the P2-prolapse sample's long P2 coapts deep
-    # against A2 instead of rising above it.
+    # What the samples' names promise, each printed and asserted. Prolapse is read as long-axis
+    # views read it (above the anterior-posterior hinge chord), so the saddle's low commissures
+    # do not make every segment of the normal valve read as prolapse; the P2-prolapse sample's
+    # billowing P2 rises above 2 mm while its long free edge coapts against A2.
     promises = [
         # 0 up to the raster's own resolution: a few hundredths of a mm2 where the free edge
         # turns round at a commissure.
@@ -68,11 +67,12 @@ def main():
          max(normal["ProlapseHeight" + s] for s in ("A1", "A2", "A3", "P1", "P2", "P3")) <= 2.0),
     ]
     for text, holds in promises:
-        print("%s: %s" % ("holds" if holds else "KNOWN SHORTFALL", text))
-    # Those that hold now must keep holding.
-    known = ("the P2 prolapse valve's P2 rises",)
+        print("%s: %s" % ("holds" if holds else "FAILS", text))
     for text, holds in promises:
-        check(holds or text.startswith(known), "a promise that held no longer does: " + text)
+        check(holds, "a sample does not behave as its name says: " + text)
+    check(all(prolapse["ProlapseHeight" + s] <= 2.0 for s in ("P1", "P3")),
+          "the P2 prolapse spreads past 2 mm into P1 or P3 (%.2f, %.2f mm)" % (
+              prolapse["ProlapseHeightP1"], prolapse["ProlapseHeightP3"]))
     # The orifice shrinks from the dilated annulus to the normal valve in any case.
     check(dilated["RegurgitantOrificeArea"] > normal["RegurgitantOrificeArea"],
           "the dilated valve leaks less than the normal one")
@@ -89,9 +89,9 @@ def main():
     check(after["Converged"] in (0.0, 1.0) and 0.0 <= after["PressureReached"] <= 120.0,
           "the repaired valve's solver state is not reported")
     print("%s: the repaired valve reaches 120 mmHg (%.0f)" % (
-        "holds" if after["Converged"] == 1 else "KNOWN SHORTFALL", after["PressureReached"]))
+        "holds" if after["Converged"] == 1 else "FAILS", after["PressureReached"]))
     print("%s: the resection reduces the P2 prolapse" % (
-        "holds" if after["ProlapseHeightP2"] < prolapse["ProlapseHeightP2"] else "KNOWN SHORTFALL"))
+        "holds" if after["ProlapseHeightP2"] < prolapse["ProlapseHeightP2"] else "FAILS"))
     check(after["Converged"] == 1 and after["PressureReached"] == 120.0,
           "the repaired valve no longer reaches 120 mmHg")
     check(after["ProlapseHeightP2"] < prolapse["ProlapseHeightP2"],
@@ -101,7 +101,7 @@ def main():
     # Ten times the bending rigidity (the plate rigidity of the law's small-strain modulus, where
     # the default is the leaflets' pre-transitional stiffness): the normal valve's commissural
     # folds cannot close and leave two slits (measured 0.13 -> 2.5 mm2), with less coaptation.
-    # (The default's own orifice, under 0.5 mm2, is the promise "the normal valve closes".)
+    # (The default's own orifice, under 0.05 mm2, is the promise "the normal valve closes".)
     rigid = ValveClosure(Input=ChordaeGenerator(Input=leaflets["normal_valve"]),  # noqa: F821
                          BendingStiffness=1.0)
     rigid.UpdatePipeline(120.0)
