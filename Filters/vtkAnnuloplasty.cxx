@@ -179,6 +179,24 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
     }
   }
   output->GetPointData()->AddArray(mitral::NewVectorArray("AnnulusDisplacement", displacement));
+  // The ring sets the annulus it covers: there it supersedes a resection's annular plication.
+  if (vtkDataArray* plication = input->GetPointData()->GetArray("PlicationDisplacement"))
+  {
+    std::vector<Point3> kept(static_cast<std::size_t>(input->GetNumberOfPoints()), Point3::Zero());
+    for (vtkIdType p = 0; p < input->GetNumberOfPoints() && plication->GetNumberOfComponents() == 3;
+         ++p)
+    {
+      kept[static_cast<std::size_t>(p)] = Point3(plication->GetTuple3(p));
+    }
+    for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
+    {
+      if (ring.Mapped.Covered[k])
+      {
+        kept[static_cast<std::size_t>(valve.AnnulusNodes[k])] = Point3::Zero();
+      }
+    }
+    output->GetPointData()->AddArray(mitral::NewVectorArray("PlicationDisplacement", kept));
+  }
   for (const std::string& warning : ring.Warnings)
   {
     vtkWarningMacro(<< warning);

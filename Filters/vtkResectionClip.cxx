@@ -23,7 +23,8 @@ namespace
 {
 using mitral::Gathered;
 using mitral::Point3;
-const char* const SutureArrays[] = { "NSET_CUT_EDGE_1", "NSET_CUT_EDGE_2", "SutureDisplacement" };
+const char* const SutureArrays[] = { "NSET_CUT_EDGE_1", "NSET_CUT_EDGE_2", "SutureDisplacement",
+                                     "NSET_PLICATION", "PlicationDisplacement" };
 
 }
 
@@ -113,6 +114,12 @@ int vtkResectionClip::RequestData(vtkInformation*,
     mesh.FrameOrigin = landmarks.Frame.Origin;
     mesh.FrameAxis = landmarks.Frame.Z();
   }
+  // The commissures, where the annular plication's shares stop: the leaflet's own, else found
+  // from its annulus as ValveMetrics finds them.
+  const mitral::ValveLandmarks valve = mitral::LandmarksOf(input);
+  mesh.HasCommissures = true;
+  mesh.Frame = valve.Frame;
+  mesh.CommissureAngles = valve.CommissureAngles;
 
   // The region to remove, as half-spaces.
   mitral::ResectionOptions options;
@@ -194,6 +201,9 @@ int vtkResectionClip::RequestData(vtkInformation*,
   outPD->AddArray(mitral::NewSetArray("NSET_CUT_EDGE_2", Gathered(result.CutEdge2, kept.Nodes())));
   outPD->AddArray(mitral::NewVectorArray("SutureDisplacement",
                                          Gathered(result.SutureDisplacement, kept.Nodes())));
+  outPD->AddArray(mitral::NewSetArray("NSET_PLICATION", Gathered(result.Plication, kept.Nodes())));
+  outPD->AddArray(mitral::NewVectorArray("PlicationDisplacement",
+                                         Gathered(result.PlicationDisplacement, kept.Nodes())));
 
   // Removed tissue (output 1), for display: its nodes in the order its faces meet them.
   mitral::GridBuilder removed(cut.Nodes.size());

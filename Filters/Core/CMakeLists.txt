@@ -21,7 +21,7 @@ add_library(MitralKitCore STATIC
   AnnulusCurve.cxx SurfacePaths.cxx SurfaceColumns.cxx
   SuturePairing.cxx
   ResectionPresets.cxx
-  Resection.cxx
+  Resection.cxx AnnularPlication.cxx
   EdgeToEdgeStitch.cxx
   AnnuloplastyRing.cxx
   ModelPacking.cxx

@@ -56,6 +56,9 @@ struct FEModel
   std::vector<Point3> FiberDirection, CrossFiberDirection;
   /// Per node displacement (mm) that closes the resection; empty when there is no suture.
   std::vector<Point3> SutureDisplacement;
+  /// Per node displacement (mm) of the annulus beside a quadrangular resection, its share of
+  /// closing the annulus gap (point data PlicationDisplacement); empty when there is none.
+  std::vector<Point3> PlicationDisplacement;
   /// Per node displacement (mm) that brings each edge-to-edge stitch pair together (point
   /// data StitchDisplacement); empty when there is no stitch.
   std::vector<Point3> StitchDisplacement;
@@ -116,14 +119,18 @@ struct RepairMotionKind
   std::vector<Point3> FEModel::*Field;
 };
 
-/// The repairs in the order the decks apply them: the suture of a resection, then the
-/// edge-to-edge stitch, then the annuloplasty ring (surgeons place the ring last).
+/// The repairs in the order the decks apply them: the suture of a resection and its annular
+/// plication, then the edge-to-edge stitch, then the annuloplasty ring (surgeons place the ring
+/// last).
 inline const std::vector<RepairMotionKind>& RepairMotionKinds()
 {
   static const std::vector<RepairMotionKind> kinds{
     { "SUTURE", "SutureDisplacement", "CUT_EDGE",
       "Suture: each cut-edge node moves onto its partner across the resection.",
       "The suture is held.", &FEModel::SutureDisplacement },
+    { "PLICATION", "PlicationDisplacement", "PLICATION",
+      "Annular plication: the annulus beside the resection takes its share of closing the gap.",
+      "The plication is held.", &FEModel::PlicationDisplacement },
     { "STITCH", "StitchDisplacement", "STITCH_",
       "Edge-to-edge stitch: each stitched free-edge node moves to its pair's midpoint.",
       "The stitch is held.", &FEModel::StitchDisplacement },

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ModelPacking.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -134,7 +135,7 @@ private:
   std::size_t At = 0;
 };
 
-constexpr std::uint32_t PackingMagic = 0x4d4b4d32; // "MKM2"
+constexpr std::uint32_t PackingMagic = 0x4d4b4d33; // "MKM3"
 
 std::vector<int> KindCodes(const std::vector<ElementKind>& kinds)
 {
@@ -201,9 +202,10 @@ std::vector<char> PackModel(const FEModel& model)
   out.Sets(model.ElementSets);
   out.Points(model.FiberDirection);
   out.Points(model.CrossFiberDirection);
-  out.Points(model.SutureDisplacement);
-  out.Points(model.StitchDisplacement);
-  out.Points(model.AnnulusDisplacement);
+  for (const RepairMotionKind& kind : RepairMotionKinds())
+  {
+    out.Points(model.*kind.Field);
+  }
   out.Array(std::vector<double>{ model.NeochordModulus, model.NeochordDiameter });
   const ValveLandmarks& l = model.Landmarks;
   out.Value(static_cast<std::uint8_t>(model.HasLandmarks));
@@ -229,8 +231,10 @@ bool UnpackModel(const char* data, std::size_t size, FEModel& model)
   if (!in.Value(magic) || magic != PackingMagic || !in.Points(model.Nodes) || !in.Array(kinds) ||
       !in.Array(model.Offsets) || !in.Array(model.Connectivity) || !in.Sets(model.NodeSets) ||
       !in.Sets(model.ElementSets) || !in.Points(model.FiberDirection) ||
-      !in.Points(model.CrossFiberDirection) || !in.Points(model.SutureDisplacement) ||
-      !in.Points(model.StitchDisplacement) || !in.Points(model.AnnulusDisplacement) ||
+      !in.Points(model.CrossFiberDirection) ||
+      !std::all_of(RepairMotionKinds().begin(),
+                   RepairMotionKinds().end(),
+                   [&](const RepairMotionKind& kind) { return in.Points(model.*kind.Field); }) ||
       !in.Array(neochord) || neochord.size() != 2 || !in.Value(hasLandmarks) || !in.Points(frame) || frame.size() != 7 || !in.Array(angles) ||
       angles.size() != 3 || !in.Value(detected) || !in.Value(shorter) ||
       !in.Text(model.Landmarks.FallbackReason) || !in.AtEnd())

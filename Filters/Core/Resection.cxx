@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Resection.h"
 
+#include "AnnularPlication.h"
 #include "ShellTopology.h"
 
 #include <algorithm>
@@ -173,6 +174,51 @@ void SutureMidpoints(ResectionResult& result)
     result.CutEdge2[b] = 1;
     result.SutureDisplacement[a] = middle - nodes[a];
     result.SutureDisplacement[b] = middle - nodes[b];
+  }
+}
+
+/// The annular plication (AnnularPlication.h): the suture's closure of the annulus gap shared
+/// along the kept annulus, when the cut opened it (one open chain of annulus boundary edges
+/// whose two ends the suture moves).
+void PlicateAnnulus(const ResectionInput& mesh, ResectionResult& result)
+{
+  const std::vector<Point3>& nodes = result.Cut.Nodes;
+  result.PlicationDisplacement.assign(nodes.size(), Point3::Zero());
+  result.Plication.assign(nodes.size(), 0);
+  if (!result.Paired)
+  {
+    return;
+  }
+  const ShellTopology kept = TopologyOf(result.Cut.Kept);
+  const std::vector<std::vector<int>> chains = ShellTopology::Chains(kept.BoundaryEdgesWithin(
+    [&result](int id) { return IsMember(result.Annulus, static_cast<std::size_t>(id)); }));
+  if (chains.size() != 1 || chains.front().size() < 3 || chains.front().front() == chains.front().back())
+  {
+    return; // the annulus is not cut open, or is in pieces
+  }
+  const std::vector<int>& chain = chains.front();
+  const Point3& front = result.SutureDisplacement[static_cast<std::size_t>(chain.front())];
+  const Point3& back = result.SutureDisplacement[static_cast<std::size_t>(chain.back())];
+  std::vector<Point3> points;
+  std::vector<double> angles;
+  for (int id : chain)
+  {
+    points.push_back(nodes[static_cast<std::size_t>(id)]);
+    if (mesh.HasCommissures)
+    {
+      angles.push_back(mesh.Frame.AngleDegrees(points.back()));
+    }
+  }
+  const std::vector<Point3> share = SpreadPlication(
+    points, FindPlicationStops(points, angles, mesh.CommissureAngles), front, back);
+  for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+  {
+    const auto id = static_cast<std::size_t>(chain[k]);
+    if (share[k] != Point3::Zero() && result.SutureDisplacement[id] == Point3::Zero())
+    {
+      result.PlicationDisplacement[id] = share[k];
+      result.Plication[id] = 1;
+    }
   }
 }
 
@@ -438,6 +484,7 @@ ResectionResult Resect(const ResectionInput& mesh, const ResectionOptions& optio
   }
   PruneChordae(mesh, result);
   SutureMidpoints(result);
+  PlicateAnnulus(mesh, result);
   Measure(result);
   return result;
 }

@@ -20,8 +20,10 @@
 #include "ResectionPresets.h"
 #include "SurfaceCut.h"
 #include "SuturePairing.h"
+#include "ValveFrame.h"
 #include "ValveMeasures.h"
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -109,6 +111,11 @@ struct ResectionInput
   bool HasFrame = false;
   Point3 FrameOrigin = Point3::Zero();
   Point3 FrameAxis = Point3::UnitZ();
+  /// The valve frame and its commissures, where the annular plication's shares stop
+  /// (AnnularPlication.h); without them each share runs to the middle of the kept annulus.
+  bool HasCommissures = false;
+  ValveFrame Frame;
+  std::array<double, 2> CommissureAngles{ { 60.0, 300.0 } };
 };
 
 struct ResectionOptions
@@ -162,6 +169,11 @@ struct ResectionResult
   std::vector<char> CutEdge1;
   std::vector<char> CutEdge2;
   std::vector<Point3> SutureDisplacement;
+  /// Per node of Cut.Nodes: the annular plication (AnnularPlication.h) on the kept annulus
+  /// beside a cut through it, and the nodes it moves (its set). Zero, and out of the set, on the
+  /// cut ends themselves (the suture moves them) and everywhere else.
+  std::vector<Point3> PlicationDisplacement;
+  std::vector<char> Plication;
   /// The annulus and free-edge sets over Cut.Nodes (SetValuesAtCut).
   std::vector<double> Annulus;
   std::vector<double> FreeEdge;

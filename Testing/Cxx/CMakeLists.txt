@@ -26,7 +26,8 @@ set(core_tests
   TestBoxGrid
   TestDeckModelBuilder
   TestSurfaceCut
-  TestScallopClefts)
+  TestScallopClefts
+  TestAnnularPlication)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)

@@ -11,12 +11,15 @@
 
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
+#include "vtkCell.h"
 #include "vtkIdList.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <iostream>
 #include <set>
 
 using mitral::Point3;
@@ -374,6 +377,64 @@ void CheckResection(const std::string& name,
   }
 }
 
+/// The annular plication of a P2 box: the posterior annulus beside the cut, not the cut ends
+/// and not the anterior annulus, takes a share of the gap, so that with the suture and the
+/// plication applied no annulus edge stretches by half.
+void CheckPlication(const std::string& name, vtkUnstructuredGrid* out)
+{
+  vtkPointData* pd = out->GetPointData();
+  vtkDataArray* annulus = pd->GetArray("NSET_ANNULUS");
+  vtkDataArray* plicated = pd->GetArray("NSET_PLICATION");
+  vtkDataArray* plication = pd->GetArray("PlicationDisplacement");
+  vtkDataArray* suture = pd->GetArray("SutureDisplacement");
+  CHECK(plicated && plication && suture && plication->GetNumberOfComponents() == 3);
+  if (!plicated || !plication || !suture)
+  {
+    return;
+  }
+  const auto at = [](vtkDataArray* a, vtkIdType p) { return Eigen::Vector3d(a->GetTuple3(p)); };
+  int members = 0;
+  double largestEnd = 0.0, largestShare = 0.0;
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    const bool member = plicated->GetComponent(p, 0) == 1;
+    members += member;
+    CHECK(member == (at(plication, p).norm() > 0.0));
+    if (member)
+    {
+      CHECK(annulus->GetComponent(p, 0) == 1 && at(suture, p).norm() == 0.0);
+      CHECK(Eigen::Vector3d(out->GetPoint(p)).x() < 1.0); // posterior: θ = 180° lies on −x
+      largestShare = std::max(largestShare, at(plication, p).norm());
+    }
+    if (annulus->GetComponent(p, 0) == 1)
+    {
+      largestEnd = std::max(largestEnd, at(suture, p).norm());
+    }
+  }
+  std::cout << name << ": " << members << " annulus nodes plicated, shares up to " << largestShare
+            << " mm of the cut ends' " << largestEnd << " mm\n";
+  CHECK(members >= 10);
+  CHECK(largestShare > 0.0 && largestShare < largestEnd);
+  double stretch = 0.0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = out->GetCell(c);
+    const vtkIdType n = cell->GetNumberOfPoints();
+    for (vtkIdType k = 0; n >= 3 && k < n; ++k)
+    {
+      const vtkIdType a = cell->GetPointId(k), b = cell->GetPointId((k + 1) % n);
+      if (annulus->GetComponent(a, 0) == 1 && annulus->GetComponent(b, 0) == 1)
+      {
+        const Eigen::Vector3d x(out->GetPoint(a)), y(out->GetPoint(b));
+        const Eigen::Vector3d u = at(suture, a) + at(plication, a), v = at(suture, b) + at(plication, b);
+        stretch = std::max(stretch, ((y + v) - (x + u)).norm() / (y - x).norm());
+      }
+    }
+  }
+  std::cout << name << ": largest annulus edge stretch " << stretch << "\n";
+  CHECK(stretch > 0.0 && stretch < 1.5);
+}
+
 void TestSampleValve(const std::string& name)
 {
   vtkSmartPointer<vtkUnstructuredGrid> leaflet = Leaflet(name);
@@ -391,6 +452,7 @@ void TestSampleValve(const std::string& name)
       annulusOnCut += annulus->GetComponent(p, 0) == 1 && e1->GetComponent(p, 0) == 1;
     }
     CHECK(annulusOnCut == 1);
+    CheckPlication(name, out);
   }
   {
     vtkNew<vtkResectionClip> clip;
