@@ -10,7 +10,10 @@
         onto the face instead of leaving a sliver. The two cut edges become NSET_CUT_EDGE_1 and
         NSET_CUT_EDGE_2, get equal node counts (nodes are inserted on the shorter side) and are
         paired in order from the free edge; the point vector SutureDisplacement moves each pair
-        to its midpoint, which also closes the annulus gap of a quadrangular resection. Chordae
+        to its midpoint, which also closes the annulus gap of a quadrangular resection. The
+        annulus beside that gap shortens with it (annular plication): NSET_PLICATION and the point
+        vector PlicationDisplacement share each cut end's motion along the kept annulus by arc
+        length, falling to zero at the first commissure. Chordae
         whose group lost an attachment are removed; apply Chordae Generator again after the cut.
         The second output is the removed tissue.
       </Documentation>
