@@ -18,6 +18,7 @@
 #include "vtkTubeFilter.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,22 @@ namespace
 using mitral::Point3;
 
 /// A tube around the centre line @p line (input coordinates).
+/// Per node, the motion a resection prescribed before the ring (SutureDisplacement plus
+/// PlicationDisplacement, where the input has them).
+std::vector<Point3> EarlierAnnulusMotion(vtkPointData* pd, vtkIdType count)
+{
+  std::vector<Point3> motion(static_cast<std::size_t>(count), Point3::Zero());
+  for (const char* name : { "SutureDisplacement", "PlicationDisplacement" })
+  {
+    vtkDataArray* array = pd->GetArray(name);
+    for (vtkIdType p = 0; array && array->GetNumberOfComponents() == 3 && p < count; ++p)
+    {
+      motion[static_cast<std::size_t>(p)] += Point3(array->GetTuple3(p));
+    }
+  }
+  return motion;
+}
+
 void MakeRingTube(const std::vector<Point3>& line, bool closed, double radius, vtkPolyData* tube)
 {
   vtkNew<vtkPoints> points;
@@ -136,6 +153,11 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
   vtkDataArray* annulusSet = input->GetPointData()->GetArray("NSET_ANNULUS");
   vtkDataArray* freeEdgeSet = input->GetPointData()->GetArray("NSET_FREE_EDGE");
   valve.HasAnnulusSet = annulusSet != nullptr;
+  // A resection's suture and annular plication move the annulus first (their deck steps come
+  // before the ring's): the ring is placed on the annulus where they leave it, and each annulus
+  // node's AnnulusDisplacement is its whole motion from the input, which the ring step (and
+  // ValveClosure) then prescribes in place of theirs.
+  const std::vector<Point3> earlier = EarlierAnnulusMotion(input->GetPointData(), input->GetNumberOfPoints());
   for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
   {
     Point3 x;
@@ -143,7 +165,7 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
     if (mitral::InSet(annulusSet, p))
     {
       valve.AnnulusNodes.push_back(static_cast<int>(p));
-      valve.Annulus.push_back(x);
+      valve.Annulus.push_back(x + earlier[static_cast<std::size_t>(p)]);
     }
     if (mitral::InSet(freeEdgeSet, p))
     {
@@ -173,30 +195,10 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
                                    Point3::Zero());
   for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
   {
-    if (ring.Mapped.Covered[k])
-    {
-      displacement[static_cast<std::size_t>(valve.AnnulusNodes[k])] = ring.Mapped.Displacement[k];
-    }
+    const auto node = static_cast<std::size_t>(valve.AnnulusNodes[k]);
+    displacement[node] = earlier[node] + (ring.Mapped.Covered[k] ? ring.Mapped.Displacement[k] : Point3::Zero());
   }
   output->GetPointData()->AddArray(mitral::NewVectorArray("AnnulusDisplacement", displacement));
-  // The ring sets the annulus it covers: there it supersedes a resection's annular plication.
-  if (vtkDataArray* plication = input->GetPointData()->GetArray("PlicationDisplacement"))
-  {
-    std::vector<Point3> kept(static_cast<std::size_t>(input->GetNumberOfPoints()), Point3::Zero());
-    for (vtkIdType p = 0; p < input->GetNumberOfPoints() && plication->GetNumberOfComponents() == 3;
-         ++p)
-    {
-      kept[static_cast<std::size_t>(p)] = Point3(plication->GetTuple3(p));
-    }
-    for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
-    {
-      if (ring.Mapped.Covered[k])
-      {
-        kept[static_cast<std::size_t>(valve.AnnulusNodes[k])] = Point3::Zero();
-      }
-    }
-    output->GetPointData()->AddArray(mitral::NewVectorArray("PlicationDisplacement", kept));
-  }
   for (const std::string& warning : ring.Warnings)
   {
     vtkWarningMacro(<< warning);
@@ -216,7 +218,12 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
   vtkFieldData* fieldData = output->GetFieldData();
   mitral::SetFieldValue(fieldData, "RingSize", ring.Size);
   mitral::SetFieldValue(fieldData, "RingAnteroposteriorDiameter", ring.Ring.Anteroposterior);
-  mitral::SetFieldValue(fieldData, "MaximumAnnulusDisplacement", ring.MaximumDisplacement);
+  double largest = 0.0; // the whole motion, a resection's before the ring included
+  for (const Point3& u : displacement)
+  {
+    largest = std::max(largest, u.norm());
+  }
+  mitral::SetFieldValue(fieldData, "MaximumAnnulusDisplacement", largest);
   if (this->AutoSize)
   {
     mitral::SetFieldValue(fieldData, "IntertrigonalDistance", ring.Sizing.IntertrigonalDistance);

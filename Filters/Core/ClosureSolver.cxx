@@ -233,8 +233,10 @@ void Solver::Setup(std::vector<std::string>& warnings)
   // Prescribed motions and supports.
   std::vector<Point3> motion(n, Point3::Zero());
   this->Held.assign(n, 0);
-  // The repairs' motions (suture, stitch, ring); every node of their sets is
-  // held, as the decks do.
+  // The repairs' motions (suture, plication, stitch, ring) in the decks' order: every node of
+  // a repair's sets is held where that repair puts it, in place of an earlier repair's motion,
+  // as each deck step prescribes its nodes' whole displacement (a ring after a resection moves
+  // the sutured annulus onto the ring).
   for (const RepairMotionKind& kind : RepairMotionKinds())
   {
     const std::vector<Point3>& repair = m.*kind.Field;
@@ -242,10 +244,7 @@ void Solver::Setup(std::vector<std::string>& warnings)
     {
       continue;
     }
-    for (int i = 0; i < n; ++i)
-    {
-      motion[i] += repair[i];
-    }
+    std::vector<char> driven(static_cast<std::size_t>(n), 0);
     for (const NamedIdSet& set : m.NodeSets)
     {
       if (set.first.rfind(kind.SetPrefix, 0) == 0)
@@ -253,8 +252,13 @@ void Solver::Setup(std::vector<std::string>& warnings)
         for (int id : set.second)
         {
           this->Held[id] = 1;
+          driven[id] = 1;
         }
       }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      motion[i] = driven[i] ? repair[i] : Point3(motion[i] + repair[i]);
     }
   }
   for (const std::vector<Point3>& extra : this->Options.PrescribedMotions)

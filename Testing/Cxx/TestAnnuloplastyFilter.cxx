@@ -136,29 +136,14 @@ double CheckRinged(const std::string& name,
   vtkUnstructuredGrid* valve = out.Valve;
   CHECK(valve->GetNumberOfPoints() == input->GetNumberOfPoints());
   CHECK(valve->GetNumberOfCells() == input->GetNumberOfCells());
-  // Every array passes through, and only AnnulusDisplacement is added; a resection's annular
-  // plication stays only where the ring does not cover the annulus.
+  // Every array passes through, and only AnnulusDisplacement is added.
   CHECK(valve->GetPointData()->GetNumberOfArrays() ==
         input->GetPointData()->GetNumberOfArrays() + 1);
   CHECK(valve->GetCellData()->GetNumberOfArrays() == input->GetCellData()->GetNumberOfArrays());
   for (int a = 0; a < input->GetPointData()->GetNumberOfArrays(); ++a)
   {
     const char* arrayName = input->GetPointData()->GetArrayName(a);
-    if (std::string(arrayName) != "PlicationDisplacement")
-    {
-      CHECK(valve->GetPointData()->GetArray(arrayName) == input->GetPointData()->GetArray(a));
-      continue;
-    }
-    vtkDataArray* before = input->GetPointData()->GetArray(a);
-    vtkDataArray* after = valve->GetPointData()->GetArray(arrayName);
-    vtkDataArray* ring = valve->GetPointData()->GetArray("AnnulusDisplacement");
-    CHECK(after && ring && after->GetNumberOfTuples() == before->GetNumberOfTuples());
-    for (vtkIdType p = 0; after && ring && p < after->GetNumberOfTuples(); ++p)
-    {
-      const bool covered = Eigen::Vector3d(ring->GetTuple3(p)).norm() > 0.0;
-      const Eigen::Vector3d kept(after->GetTuple3(p)), was(before->GetTuple3(p));
-      CHECK(covered ? kept.norm() == 0.0 : kept == was);
-    }
+    CHECK(valve->GetPointData()->GetArray(arrayName) == input->GetPointData()->GetArray(a));
   }
   for (const char* field : { "ValveFrame", "CommissureAngles" })
   {
