@@ -11,7 +11,9 @@
         straight side toward A2. The anterior and posterior annulus arcs between the commissures
         are mapped onto the ring's arcs by arc length; a posterior band holds only the posterior
         arc. The point vector AnnulusDisplacement (mm) is that motion (zero on the other nodes),
-        the prescribed motion that Valve Closure and the deck writers apply. The field data give
+        the prescribed motion that Valve Closure and the deck writers apply. After a resection
+        the ring is placed on the annulus as the suture and annular plication leave it, and
+        AnnulusDisplacement is each annulus node's whole motion, theirs included. The field data give
         RingSize and the annulus after the ring (AnnulusPerimeterAfterRing,
         AnteroposteriorDiameterAfterRing, CommissuralDiameterAfterRing). The second output is the
         ring as a tube.

@@ -90,9 +90,11 @@
  * through a triangle it does not touch) get a warning with the count of such edges.
  *
  * Supports: ANNULUS and PAPILLARY* nodes are held in place; a node with a prescribed motion
- * (the model's SutureDisplacement plus PrescribedMotions, and every CUT_EDGE_* node of a
- * sutured model, as the decks do) is driven to it, ramped over the first 200 iterations of
- * step 0 at zero pressure, and then held there, ANNULUS and papillary nodes included.
+ * (the model's repairs, RepairMotionKinds, in the decks' step order: a node in a repair's sets
+ * takes that repair's value in place of an earlier one's, as each deck step prescribes its
+ * nodes' whole displacement; plus PrescribedMotions) is driven to it, ramped over the first 200
+ * iterations of step 0 at zero pressure, and then held there, ANNULUS and papillary nodes
+ * included; so is every node of a repair's sets.
  *
  * **Method: dynamic relaxation** (explicit pseudo-dynamics to the static equilibrium). Each
  * step solves R(x) = f_pressure + f_contact − f_internal = 0 on the free nodes by
