@@ -157,7 +157,8 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
   // before the ring's): the ring is placed on the annulus where they leave it, and each annulus
   // node's AnnulusDisplacement is its whole motion from the input, which the ring step (and
   // ValveClosure) then prescribes in place of theirs.
-  const std::vector<Point3> earlier = EarlierAnnulusMotion(input->GetPointData(), input->GetNumberOfPoints());
+  const std::vector<Point3> earlier =
+    EarlierAnnulusMotion(input->GetPointData(), input->GetNumberOfPoints());
   for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
   {
     Point3 x;
@@ -196,7 +197,8 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
   for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
   {
     const auto node = static_cast<std::size_t>(valve.AnnulusNodes[k]);
-    displacement[node] = earlier[node] + (ring.Mapped.Covered[k] ? ring.Mapped.Displacement[k] : Point3::Zero());
+    displacement[node] =
+      earlier[node] + (ring.Mapped.Covered[k] ? ring.Mapped.Displacement[k] : Point3::Zero());
   }
   output->GetPointData()->AddArray(mitral::NewVectorArray("AnnulusDisplacement", displacement));
   for (const std::string& warning : ring.Warnings)

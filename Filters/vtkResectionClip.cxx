@@ -23,9 +23,11 @@ namespace
 {
 using mitral::Gathered;
 using mitral::Point3;
-const char* const SutureArrays[] = { "NSET_CUT_EDGE_1", "NSET_CUT_EDGE_2", "SutureDisplacement",
-                                     "NSET_PLICATION", "PlicationDisplacement" };
-
+const char* const SutureArrays[] = { "NSET_CUT_EDGE_1",
+                                     "NSET_CUT_EDGE_2",
+                                     "SutureDisplacement",
+                                     "NSET_PLICATION",
+                                     "PlicationDisplacement" };
 }
 
 vtkResectionClip::vtkResectionClip()

@@ -235,9 +235,9 @@ bool UnpackModel(const char* data, std::size_t size, FEModel& model)
       !std::all_of(RepairMotionKinds().begin(),
                    RepairMotionKinds().end(),
                    [&](const RepairMotionKind& kind) { return in.Points(model.*kind.Field); }) ||
-      !in.Array(neochord) || neochord.size() != 2 || !in.Value(hasLandmarks) || !in.Points(frame) || frame.size() != 7 || !in.Array(angles) ||
-      angles.size() != 3 || !in.Value(detected) || !in.Value(shorter) ||
-      !in.Text(model.Landmarks.FallbackReason) || !in.AtEnd())
+      !in.Array(neochord) || neochord.size() != 2 || !in.Value(hasLandmarks) || !in.Points(frame) ||
+      frame.size() != 7 || !in.Array(angles) || angles.size() != 3 || !in.Value(detected) ||
+      !in.Value(shorter) || !in.Text(model.Landmarks.FallbackReason) || !in.AtEnd())
   {
     return false;
   }

@@ -192,7 +192,8 @@ void PlicateAnnulus(const ResectionInput& mesh, ResectionResult& result)
   const ShellTopology kept = TopologyOf(result.Cut.Kept);
   const std::vector<std::vector<int>> chains = ShellTopology::Chains(kept.BoundaryEdgesWithin(
     [&result](int id) { return IsMember(result.Annulus, static_cast<std::size_t>(id)); }));
-  if (chains.size() != 1 || chains.front().size() < 3 || chains.front().front() == chains.front().back())
+  if (chains.size() != 1 || chains.front().size() < 3 ||
+      chains.front().front() == chains.front().back())
   {
     return; // the annulus is not cut open, or is in pieces
   }
@@ -209,8 +210,8 @@ void PlicateAnnulus(const ResectionInput& mesh, ResectionResult& result)
       angles.push_back(mesh.Frame.AngleDegrees(points.back()));
     }
   }
-  const std::vector<Point3> share = SpreadPlication(
-    points, FindPlicationStops(points, angles, mesh.CommissureAngles), front, back);
+  const std::vector<Point3> share =
+    SpreadPlication(points, FindPlicationStops(points, angles, mesh.CommissureAngles), front, back);
   for (std::size_t k = 1; k + 1 < chain.size(); ++k)
   {
     const auto id = static_cast<std::size_t>(chain[k]);

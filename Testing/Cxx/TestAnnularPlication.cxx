@@ -30,7 +30,8 @@ int main()
   std::vector<double> angles;
   Arc(190.0, 530.0, points, angles); // 530° = 170°
   CHECK(points.size() == 69);
-  const mitral::PlicationStops stops = mitral::FindPlicationStops(points, angles, { { 90.0, 270.0 } });
+  const mitral::PlicationStops stops =
+    mitral::FindPlicationStops(points, angles, { { 90.0, 270.0 } });
   // Walking in from 190° the first commissure is at 270° (index 16); from 170° at 90° (index 52).
   CHECK(stops.Front == 16);
   CHECK(stops.Back == 52);
@@ -54,7 +55,8 @@ int main()
   points.clear();
   angles.clear();
   Arc(100.0, 440.0, points, angles); // 440° = 80°
-  const mitral::PlicationStops across = mitral::FindPlicationStops(points, angles, { { 0.0, 180.0 } });
+  const mitral::PlicationStops across =
+    mitral::FindPlicationStops(points, angles, { { 0.0, 180.0 } });
   CHECK(across.Front == 16); // 180°
   CHECK(across.Back == 52);  // 360° = 0°
 
@@ -70,7 +72,8 @@ int main()
   points.clear();
   angles.clear();
   Arc(100.0, 160.0, points, angles);
-  const mitral::PlicationStops none = mitral::FindPlicationStops(points, angles, { { 0.0, 180.0 } });
+  const mitral::PlicationStops none =
+    mitral::FindPlicationStops(points, angles, { { 0.0, 180.0 } });
   CHECK(none.Front == 6 && none.Back == 6);
 
   // Degenerate chains give no motion.

@@ -9,17 +9,17 @@
 #include "vtkPointCloudToLeaflet.h"
 #include "vtkResectionClip.h"
 
+#include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
-#include "vtkCell.h"
 #include "vtkIdList.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <set>
 
 using mitral::Point3;
@@ -426,7 +426,8 @@ void CheckPlication(const std::string& name, vtkUnstructuredGrid* out)
       if (annulus->GetComponent(a, 0) == 1 && annulus->GetComponent(b, 0) == 1)
       {
         const Eigen::Vector3d x(out->GetPoint(a)), y(out->GetPoint(b));
-        const Eigen::Vector3d u = at(suture, a) + at(plication, a), v = at(suture, b) + at(plication, b);
+        const Eigen::Vector3d u = at(suture, a) + at(plication, a),
+                              v = at(suture, b) + at(plication, b);
         stretch = std::max(stretch, ((y + v) - (x + u)).norm() / (y - x).norm());
       }
     }
