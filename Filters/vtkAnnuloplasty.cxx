@@ -2,6 +2,7 @@
 #include "vtkAnnuloplasty.h"
 
 #include "AnnuloplastyRing.h"
+#include "FEModel.h"
 #include "MitralArrays.h"
 #include "MitralDeckModel.h"
 #include "MitralParallel.h"
@@ -29,14 +30,19 @@ namespace
 using mitral::Point3;
 
 /// A tube around the centre line @p line (input coordinates).
-/// Per node, the motion a resection prescribed before the ring (SutureDisplacement plus
-/// PlicationDisplacement, where the input has them).
+/// Per node, the motion the repairs before the ring prescribed (RepairMotionKinds up to the
+/// ring's own, e.g. a resection's SutureDisplacement and PlicationDisplacement), where the input
+/// has them.
 std::vector<Point3> EarlierAnnulusMotion(vtkPointData* pd, vtkIdType count)
 {
   std::vector<Point3> motion(static_cast<std::size_t>(count), Point3::Zero());
-  for (const char* name : { "SutureDisplacement", "PlicationDisplacement" })
+  for (const mitral::RepairMotionKind& kind : mitral::RepairMotionKinds())
   {
-    vtkDataArray* array = pd->GetArray(name);
+    if (kind.Field == &mitral::FEModel::AnnulusDisplacement)
+    {
+      break;
+    }
+    vtkDataArray* array = pd->GetArray(kind.ArrayName);
     for (vtkIdType p = 0; array && array->GetNumberOfComponents() == 3 && p < count; ++p)
     {
       motion[static_cast<std::size_t>(p)] += Point3(array->GetTuple3(p));

@@ -116,8 +116,8 @@ int vtkResectionClip::RequestData(vtkInformation*,
     mesh.FrameOrigin = landmarks.Frame.Origin;
     mesh.FrameAxis = landmarks.Frame.Z();
   }
-  // The commissures, where the annular plication's shares stop: the leaflet's own, else found
-  // from its annulus as ValveMetrics finds them.
+  // The commissures, where the annular plication's shares stop, and where a segment preset is
+  // placed: the leaflet's own, else found from its annulus as ValveMetrics finds them.
   const mitral::ValveLandmarks valve = mitral::LandmarksOf(input);
   mesh.HasCommissures = true;
   mesh.Frame = valve.Frame;
@@ -143,8 +143,7 @@ int vtkResectionClip::RequestData(vtkInformation*,
   std::string why;
   mitral::MakeResectionRegion(request,
                               mesh,
-                              request.UseSegment ? mitral::LandmarksOf(input)
-                                                 : mitral::ValveLandmarks(),
+                              request.UseSegment ? valve : mitral::ValveLandmarks(),
                               options.Region,
                               &why);
   if (options.Region.empty())

@@ -179,8 +179,8 @@ void SutureMidpoints(ResectionResult& result)
 
 /// The annular plication (AnnularPlication.h): the suture's closure of the annulus gap shared
 /// along the kept annulus, when the cut opened it (one open chain of annulus boundary edges
-/// whose two ends the suture moves).
-void PlicateAnnulus(const ResectionInput& mesh, ResectionResult& result)
+/// whose two ends the suture moves); @p kept is the topology of the kept faces.
+void PlicateAnnulus(const ResectionInput& mesh, const ShellTopology& kept, ResectionResult& result)
 {
   const std::vector<Point3>& nodes = result.Cut.Nodes;
   result.PlicationDisplacement.assign(nodes.size(), Point3::Zero());
@@ -189,7 +189,6 @@ void PlicateAnnulus(const ResectionInput& mesh, ResectionResult& result)
   {
     return;
   }
-  const ShellTopology kept = TopologyOf(result.Cut.Kept);
   const std::vector<std::vector<int>> chains = ShellTopology::Chains(kept.BoundaryEdgesWithin(
     [&result](int id) { return IsMember(result.Annulus, static_cast<std::size_t>(id)); }));
   if (chains.size() != 1 || chains.front().size() < 3 ||
@@ -223,13 +222,12 @@ void PlicateAnnulus(const ResectionInput& mesh, ResectionResult& result)
   }
 }
 
-void Measure(ResectionResult& result)
+void Measure(const ShellTopology& kept, ResectionResult& result)
 {
   const SurfaceCut& cut = result.Cut;
   ResectionMeasures& m = result.Measures;
   m.RemovedArea = FacesArea(cut.Removed, cut.Nodes);
   m.LeafletArea = FacesArea(cut.Kept, cut.Nodes);
-  const ShellTopology kept = TopologyOf(cut.Kept);
   auto setBoundaryLength = [&](const std::vector<double>& set)
   {
     return ShellTopology::Length(
@@ -485,8 +483,9 @@ ResectionResult Resect(const ResectionInput& mesh, const ResectionOptions& optio
   }
   PruneChordae(mesh, result);
   SutureMidpoints(result);
-  PlicateAnnulus(mesh, result);
-  Measure(result);
+  const ShellTopology kept = TopologyOf(cut.Kept);
+  PlicateAnnulus(mesh, kept, result);
+  Measure(kept, result);
   return result;
 }
 }
