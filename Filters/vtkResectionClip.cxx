@@ -109,6 +109,13 @@ int vtkResectionClip::RequestData(vtkInformation*,
   mesh.FreeEdge = mitral::PointSetValues(input, "NSET_FREE_EDGE");
   mesh.Papillary1 = mitral::PointSetValues(input, "NSET_PAPILLARY_1");
   mesh.Papillary2 = mitral::PointSetValues(input, "NSET_PAPILLARY_2");
+  if (vtkDataArray* anterior = input->GetCellData()->GetArray("ELSET_ANTERIOR"))
+  {
+    for (const vtkIdType id : cells.ShellIds)
+    {
+      mesh.AnteriorShells.push_back(anterior->GetComponent(id, 0));
+    }
+  }
   mitral::ValveLandmarks landmarks;
   if (mitral::GetValveLandmarks(input->GetFieldData(), landmarks))
   {
@@ -145,6 +152,7 @@ int vtkResectionClip::RequestData(vtkInformation*,
                               mesh,
                               request.UseSegment ? valve : mitral::ValveLandmarks(),
                               options.Region,
+                              options.Removable,
                               &why);
   if (options.Region.empty())
   {

@@ -86,7 +86,8 @@ public:
   ///@{
   /// Segment preset: 0 (CUSTOM, default) cuts with the box or planes above; 1-6 (A1 ... P3)
   /// places the box (quadrangular) or wedge (triangular) on that Carpentier segment in the valve
-  /// frame (mitral::PlaceSegmentResection), and the box and plane properties are not used.
+  /// frame (mitral::PlaceSegmentResection), and the box and plane properties are not used. A
+  /// preset removes tissue of its own leaflet only (mitral::MakeSegmentResectionRegion).
   /// Another value is reported and ignored.
   void SetSegment(int segment);
   vtkGetMacro(Segment, int);

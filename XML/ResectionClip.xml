@@ -54,9 +54,11 @@
           resection on that Carpentier segment, found in the valve frame from the detected
           commissures (each leaflet's arc in thirds), so that it moves with the valve.
           Quadrangular: the strip SegmentWidth wide, parallel to the radial plane through the
-          segment's middle, from the free edge to the annulus. Triangular: a wedge from a point a
-          quarter of the way from the annulus to the free edge, its base SegmentWidth wide across
-          the free edge. The box and plane properties are then not used.
+          segment's middle, from the free edge to the annulus. Triangular: a wedge from the leaflet
+          node nearest the point a quarter of the way from the annulus to the free edge, its base
+          SegmentWidth wide across the free edge. A preset removes tissue of its own leaflet only
+          (ELSET_ANTERIOR), also on a closed valve whose leaflets meet off the axis. The box and
+          plane properties are then not used.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SegmentWidth" command="SetSegmentWidth" number_of_elements="1" default_values="0">

@@ -327,6 +327,7 @@ bool MakeSegmentResectionRegion(const ResectionInput& mesh,
                                 ResectionShape shape,
                                 double width,
                                 std::vector<HalfSpace>& region,
+                                std::vector<char>& removable,
                                 std::string* error)
 {
   std::vector<Point3> annulus;
@@ -342,10 +343,25 @@ bool MakeSegmentResectionRegion(const ResectionInput& mesh,
       freeEdge.push_back(mesh.Nodes[p]);
     }
   }
+  std::vector<char> onShell(mesh.Nodes.size(), 0);
+  for (const int node : mesh.ShellConnectivity)
+  {
+    onShell[static_cast<std::size_t>(node)] = 1;
+  }
+  std::vector<Point3> leafletNodes;
+  for (std::size_t p = 0; p < mesh.Nodes.size(); ++p)
+  {
+    if (onShell[p])
+    {
+      leafletNodes.push_back(mesh.Nodes[p]);
+    }
+  }
   SegmentResection placed;
   std::string why;
   region.clear();
-  if (!PlaceSegmentResection(landmarks, annulus, freeEdge, segment, shape, width, placed, &why))
+  removable.clear();
+  if (!PlaceSegmentResection(
+        landmarks, annulus, freeEdge, segment, shape, width, placed, &why, leafletNodes))
   {
     if (error)
     {
@@ -354,6 +370,49 @@ bool MakeSegmentResectionRegion(const ResectionInput& mesh,
     return false;
   }
   region = placed.Region;
+  const std::size_t shells = mesh.ShellOffsets.size() - 1;
+  if (mesh.AnteriorShells.size() != shells || shells == 0)
+  {
+    return true; // the leaflets are not named: the side half-space keeps the cut on the segment
+  }
+  // The leaflets are named: the segment's own tissue is what its leaflet has inside the shape
+  // (the region without the side half-space, the first one) and joined, inside it, to the node
+  // there nearest the segment's annulus. The other leaflet, even where it lies on the segment's
+  // side of the axis, and the own leaflet's tissue across the orifice stay.
+  const std::vector<HalfSpace> shapeOnly(region.begin() + 1, region.end());
+  const auto included = [&](int e)
+  {
+    const auto face = static_cast<std::size_t>(e);
+    if (IsMember(mesh.AnteriorShells, face) != IsAnterior(segment))
+    {
+      return false;
+    }
+    const std::vector<int> corners(mesh.ShellConnectivity.begin() + mesh.ShellOffsets[face],
+                                   mesh.ShellConnectivity.begin() + mesh.ShellOffsets[face + 1]);
+    return OverlapsRegion(corners, mesh.Nodes, shapeOnly);
+  };
+  const ShellTopology inside(mesh.ShellOffsets, mesh.ShellConnectivity, included);
+  const std::vector<int> piece = inside.Pieces(mesh.Nodes.size());
+  const Point3 rim = LoopPointAtAngle(landmarks.Frame, annulus, placed.MiddleDegrees);
+  int seed = -1;
+  for (std::size_t p = 0; p < mesh.Nodes.size(); ++p)
+  {
+    const bool better =
+      seed < 0 || (mesh.Nodes[p] - rim).squaredNorm() <
+                    (mesh.Nodes[static_cast<std::size_t>(seed)] - rim).squaredNorm();
+    if (piece[p] >= 0 && better)
+    {
+      seed = static_cast<int>(p);
+    }
+  }
+  removable.assign(shells, 0);
+  for (std::size_t e = 0; seed >= 0 && e < shells; ++e)
+  {
+    const auto first = static_cast<std::size_t>(mesh.ShellConnectivity[mesh.ShellOffsets[e]]);
+    removable[e] =
+      included(static_cast<int>(e)) && piece[first] == piece[static_cast<std::size_t>(seed)];
+  }
+  region = shapeOnly;
   return true;
 }
 
@@ -361,12 +420,20 @@ bool MakeResectionRegion(const ResectionRegionRequest& request,
                          const ResectionInput& mesh,
                          const ValveLandmarks& landmarks,
                          std::vector<HalfSpace>& region,
+                         std::vector<char>& removable,
                          std::string* error)
 {
+  removable.clear();
   if (request.UseSegment)
   {
-    return MakeSegmentResectionRegion(
-      mesh, landmarks, request.OnSegment, request.Shape, request.SegmentWidth, region, error);
+    return MakeSegmentResectionRegion(mesh,
+                                      landmarks,
+                                      request.OnSegment,
+                                      request.Shape,
+                                      request.SegmentWidth,
+                                      region,
+                                      removable,
+                                      error);
   }
   if (request.Shape == ResectionShape::Quadrangular)
   {
@@ -433,8 +500,12 @@ ResectionResult Resect(const ResectionInput& mesh, const ResectionOptions& optio
     return result;
   }
   SurfaceCut& cut = result.Cut;
-  cut = CutSurface(
-    mesh.Nodes, mesh.ShellOffsets, mesh.ShellConnectivity, options.Region, options.SnapFraction);
+  cut = CutSurface(mesh.Nodes,
+                   mesh.ShellOffsets,
+                   mesh.ShellConnectivity,
+                   options.Region,
+                   options.SnapFraction,
+                   options.Removable);
   progress(0.5);
   if (cut.Removed.empty())
   {

@@ -51,13 +51,22 @@ bool MakeWedgeResectionRegion(const Point3& origin1,
 struct ResectionInput;
 
 /// The region of a segment preset (PlaceSegmentResection) on the leaflet @p mesh, placed from its
-/// annulus and free-edge nodes. False, with the reason in @p error, when it cannot be placed.
+/// annulus and free-edge nodes.
+/// When the mesh names its leaflets (AnteriorShells), the preset removes the segment's own
+/// tissue only: @p removable (one value per shell element) admits the elements of the segment's
+/// leaflet that overlap the strip or wedge and are joined, inside it, to its node nearest the
+/// segment's annulus,
+/// and @p region drops the side half-space through the valve axis. So a closed valve, whose
+/// leaflets meet off the axis, loses no tissue of the leaflet across the orifice. Otherwise
+/// @p removable is left empty (every element may go) and the side half-space stays.
+/// False, with the reason in @p error, when the preset cannot be placed.
 bool MakeSegmentResectionRegion(const ResectionInput& mesh,
                                 const ValveLandmarks& landmarks,
                                 Segment segment,
                                 ResectionShape shape,
                                 double width,
                                 std::vector<HalfSpace>& region,
+                                std::vector<char>& removable,
                                 std::string* error);
 
 /// What the surgeon asked for: a segment preset, or a box (quadrangular) or a wedge
@@ -78,11 +87,13 @@ struct ResectionRegionRequest
 };
 
 /// The region of @p request on @p mesh (whose landmarks place a segment preset): one of
-/// MakeSegmentResectionRegion, MakeBoxResectionRegion and MakeWedgeResectionRegion.
+/// MakeSegmentResectionRegion, MakeBoxResectionRegion and MakeWedgeResectionRegion, and the
+/// shell elements it may remove (empty: all; see MakeSegmentResectionRegion).
 bool MakeResectionRegion(const ResectionRegionRequest& request,
                          const ResectionInput& mesh,
                          const ValveLandmarks& landmarks,
                          std::vector<HalfSpace>& region,
+                         std::vector<char>& removable,
                          std::string* error);
 
 /// The value a node made by the cut takes from the ends of its edge: a set member only where both
@@ -107,6 +118,9 @@ struct ResectionInput
   std::vector<double> FreeEdge;
   std::vector<double> Papillary1;
   std::vector<double> Papillary2;
+  /// Element set ELSET_ANTERIOR as one value per shell element (non-zero: on the anterior
+  /// leaflet); empty when absent. A segment preset keeps to its own leaflet with it.
+  std::vector<double> AnteriorShells;
   /// The valve frame's origin and +z axis, when the mesh carries the frame.
   bool HasFrame = false;
   Point3 FrameOrigin = Point3::Zero();
@@ -121,7 +135,9 @@ struct ResectionInput
 struct ResectionOptions
 {
   std::vector<HalfSpace> Region; ///< removed where every half-space says so; not empty
-  double SnapFraction = 0.35;    ///< see CutSurface
+  /// Per shell element, non-zero: it may be removed; empty: every one may (see CutSurface).
+  std::vector<char> Removable;
+  double SnapFraction = 0.35; ///< see CutSurface
   /// Called with the fraction done after the cut (0.5) and after the suture pairing (0.7).
   std::function<void(double)> Progress;
 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ResectionPresets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -47,7 +48,8 @@ bool PlaceSegmentResection(const ValveLandmarks& landmarks,
                            ResectionShape shape,
                            double width,
                            SegmentResection& placed,
-                           std::string* error)
+                           std::string* error,
+                           const std::vector<Point3>& leafletNodes)
 {
   std::ostringstream bad;
   if (annulus.size() < 3 || freeEdge.size() < 3)
@@ -91,7 +93,14 @@ bool PlaceSegmentResection(const ValveLandmarks& landmarks,
   }
   const Point3 rim = LoopPointAtAngle(frame, annulus, middle);
   const Point3 edge = LoopPointAtAngle(frame, freeEdge, middle);
-  const Point3 apex = rim + 0.25 * (edge - rim);
+  Point3 apex = rim + 0.25 * (edge - rim);
+  if (!leafletNodes.empty())
+  {
+    apex = *std::min_element(leafletNodes.begin(),
+                             leafletNodes.end(),
+                             [&](const Point3& a, const Point3& b)
+                             { return (a - apex).squaredNorm() < (b - apex).squaredNorm(); });
+  }
   Point3 normal = (edge - rim).cross(tangent);
   if (normal.norm() < 1e-12)
   {

@@ -13,6 +13,8 @@
  * - Triangular: a wedge whose apex lies on the leaflet a quarter of the way from the annulus
  *   to the free edge along θm, and whose base is Width wide across the free edge; each plane
  *   contains the line from the apex to one end of the base and the leaflet's normal there.
+ *   Given the leaflet's nodes, the apex is the node nearest that point: both planes then pass
+ *   through a node, and the cut leaves no sliver where they meet.
  * Width 0 asks for the default: half the segment's annulus arc length (for P2 of a 30 mm
  * annulus about 8 mm, the usual width of a quadrangular resection of P2).
  */
@@ -45,7 +47,8 @@ struct SegmentResection
 };
 
 /// Places a resection of @p shape on @p segment of the leaflet whose annulus nodes are
-/// @p annulus and free-edge nodes @p freeEdge (any order), @p width mm wide (0: the default).
+/// @p annulus and free-edge nodes @p freeEdge (any order), @p width mm wide (0: the default);
+/// @p leafletNodes (may be empty) place a wedge's apex on a node.
 /// False, with @p error naming the problem, when either node list is empty or width < 0.
 bool PlaceSegmentResection(const ValveLandmarks& landmarks,
                            const std::vector<Point3>& annulus,
@@ -54,7 +57,8 @@ bool PlaceSegmentResection(const ValveLandmarks& landmarks,
                            ResectionShape shape,
                            double width,
                            SegmentResection& placed,
-                           std::string* error);
+                           std::string* error,
+                           const std::vector<Point3>& leafletNodes = {});
 }
 
 #endif

@@ -241,49 +241,6 @@ void ExpandEdges(const std::map<Edge, int>& splitAt, std::vector<int>& polygon)
   polygon.swap(expanded);
 }
 
-/// True when the polygon's part inside every half-space has a positive area.
-bool OverlapsRegion(const std::vector<int>& polygon,
-                    const std::vector<Point3>& nodes,
-                    const std::vector<HalfSpace>& region)
-{
-  std::vector<Point3> ring;
-  for (int id : polygon)
-  {
-    ring.push_back(nodes[static_cast<std::size_t>(id)]);
-  }
-  std::vector<Point3> clipped;
-  for (const HalfSpace& h : region)
-  {
-    clipped.clear();
-    for (std::size_t k = 0; k < ring.size(); ++k)
-    {
-      const Point3& a = ring[k];
-      const Point3& b = ring[(k + 1) % ring.size()];
-      const double ga = h.Value(a);
-      const double gb = h.Value(b);
-      if (ga >= 0.0)
-      {
-        clipped.push_back(a);
-      }
-      if ((ga > 0.0 && gb < 0.0) || (ga < 0.0 && gb > 0.0))
-      {
-        clipped.push_back(a + (ga / (ga - gb)) * (b - a));
-      }
-    }
-    ring.swap(clipped);
-    if (ring.size() < 3)
-    {
-      return false;
-    }
-  }
-  Point3 twiceArea = Point3::Zero();
-  for (std::size_t k = 1; k + 1 < ring.size(); ++k)
-  {
-    twiceArea += (ring[k] - ring[0]).cross(ring[k + 1] - ring[0]);
-  }
-  return twiceArea.norm() > 1e-12;
-}
-
 double Area2(const std::vector<Point3>& nodes, int a, int b, int c)
 {
   return (nodes[static_cast<std::size_t>(b)] - nodes[static_cast<std::size_t>(a)])
@@ -429,11 +386,54 @@ std::vector<std::vector<int>> TriangulatePolygon(const std::vector<int>& corners
   return triangles;
 }
 
+bool OverlapsRegion(const std::vector<int>& polygon,
+                    const std::vector<Point3>& nodes,
+                    const std::vector<HalfSpace>& region)
+{
+  std::vector<Point3> ring;
+  for (int id : polygon)
+  {
+    ring.push_back(nodes[static_cast<std::size_t>(id)]);
+  }
+  std::vector<Point3> clipped;
+  for (const HalfSpace& h : region)
+  {
+    clipped.clear();
+    for (std::size_t k = 0; k < ring.size(); ++k)
+    {
+      const Point3& a = ring[k];
+      const Point3& b = ring[(k + 1) % ring.size()];
+      const double ga = h.Value(a);
+      const double gb = h.Value(b);
+      if (ga >= 0.0)
+      {
+        clipped.push_back(a);
+      }
+      if ((ga > 0.0 && gb < 0.0) || (ga < 0.0 && gb > 0.0))
+      {
+        clipped.push_back(a + (ga / (ga - gb)) * (b - a));
+      }
+    }
+    ring.swap(clipped);
+    if (ring.size() < 3)
+    {
+      return false;
+    }
+  }
+  Point3 twiceArea = Point3::Zero();
+  for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+  {
+    twiceArea += (ring[k] - ring[0]).cross(ring[k + 1] - ring[0]);
+  }
+  return twiceArea.norm() > 1e-12;
+}
+
 SurfaceCut CutSurface(const std::vector<Point3>& nodes,
                       const std::vector<int>& offsets,
                       const std::vector<int>& connectivity,
                       const std::vector<HalfSpace>& region,
-                      double snapFraction)
+                      double snapFraction,
+                      const std::vector<char>& removable)
 {
   struct Piece
   {
@@ -467,7 +467,9 @@ SurfaceCut CutSurface(const std::vector<Point3>& nodes,
   for (std::size_t e = 0; e < input.size(); ++e)
   {
     Piece piece{ static_cast<int>(e), true, input[e] };
-    (OverlapsRegion(input[e], nodes, region) ? candidates : kept).push_back(std::move(piece));
+    const bool mayGo = removable.empty() || (e < removable.size() && removable[e]);
+    (mayGo && OverlapsRegion(input[e], nodes, region) ? candidates : kept)
+      .push_back(std::move(piece));
   }
   std::vector<int> outside;
   std::vector<int> inside;

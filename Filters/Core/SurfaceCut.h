@@ -68,12 +68,22 @@ struct SurfaceCut
   int InputNodeCount = 0;
 };
 
-/// Cuts the surface given by @p offsets / @p connectivity (polygons over @p nodes).
+/// Cuts the surface given by @p offsets / @p connectivity (polygons over @p nodes). Only
+/// elements that overlap the region, and for which @p removable (one value per element; empty:
+/// every element) is non-zero, are cut; the others are kept whole, with the new nodes on their
+/// edges inserted so that the mesh stays conforming.
 SurfaceCut CutSurface(const std::vector<Point3>& nodes,
                       const std::vector<int>& offsets,
                       const std::vector<int>& connectivity,
                       const std::vector<HalfSpace>& region,
-                      double snapFraction);
+                      double snapFraction,
+                      const std::vector<char>& removable = {});
+
+/// True when the part of @p polygon (corner ids into @p nodes) inside every half-space of
+/// @p region has a positive area.
+bool OverlapsRegion(const std::vector<int>& polygon,
+                    const std::vector<Point3>& nodes,
+                    const std::vector<HalfSpace>& region);
 
 /// Splits a convex (possibly with collinear corners) polygon into triangles, each time cutting
 /// off the corner whose triangle has the largest smallest angle; degenerate corners are dropped.

@@ -43,7 +43,6 @@ add_test(NAME core.TestResection COMMAND TestResection)
 set(filter_tests
   TestPointCloudToLeafletFilter
   TestChordaeGeneratorFilter
-  TestResectionClipFilter
   TestValveMetricsFilter
   TestValveClosureArrays
   TestBadInputMatrix
@@ -72,6 +71,13 @@ add_test(NAME filters.TestRigidMotion
   COMMAND TestRigidMotion "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
 set_tests_properties(filters.TestValveFamily filters.TestRigidMotion
   PROPERTIES FIXTURES_REQUIRED valve_family)
+# Resection on the samples, and the P2 preset's annular plication on the family and a moved pose.
+add_executable(TestResectionClipFilter TestResectionClipFilter.cxx)
+target_link_libraries(TestResectionClipFilter PRIVATE MitralKit::Filters MitralKit::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::nlohmannjson)
+add_test(NAME filters.TestResectionClipFilter
+  COMMAND TestResectionClipFilter "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
+set_tests_properties(filters.TestResectionClipFilter PROPERTIES FIXTURES_REQUIRED valve_family)
 # Edge-to-edge repair on the samples, the family and a moved pose.
 add_executable(TestEdgeToEdgeRepairFilter TestEdgeToEdgeRepairFilter.cxx)
 target_link_libraries(TestEdgeToEdgeRepairFilter PRIVATE MitralKit::Filters MitralKit::Core

@@ -2,9 +2,11 @@
 // vtkResectionClip on the sample valves: a P2 quadrangular and an A2 triangular resection,
 // straight cuts, areas, suture pairs, chordae afterwards, and bad input.
 #include "FilterTestUtilities.h"
+#include "MitralArrays.h"
 #include "ShellTopology.h"
 #include "SurfaceCut.h"
 #include "TestHarness.h"
+#include "ValveFamily.h"
 #include "vtkChordaeGenerator.h"
 #include "vtkPointCloudToLeaflet.h"
 #include "vtkResectionClip.h"
@@ -15,6 +17,8 @@
 #include "vtkIdList.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -377,11 +381,15 @@ void CheckResection(const std::string& name,
   }
 }
 
-/// The annular plication of a P2 box: the posterior annulus beside the cut, not the cut ends
+/// The annular plication of a P2 cut: the posterior annulus beside the cut, not the cut ends
 /// and not the anterior annulus, takes a share of the gap, so that with the suture and the
 /// plication applied no annulus edge stretches by half.
 void CheckPlication(const std::string& name, vtkUnstructuredGrid* out)
 {
+  // Posterior: strictly between the commissures, in the valve frame the mesh carries.
+  const mitral::ValveLandmarks landmarks = mitral::LandmarksOf(out);
+  const double anterolateral = landmarks.CommissureAngles[0];
+  const double posteromedial = landmarks.CommissureAngles[1];
   vtkPointData* pd = out->GetPointData();
   vtkDataArray* annulus = pd->GetArray("NSET_ANNULUS");
   vtkDataArray* plicated = pd->GetArray("NSET_PLICATION");
@@ -403,7 +411,8 @@ void CheckPlication(const std::string& name, vtkUnstructuredGrid* out)
     if (member)
     {
       CHECK(annulus->GetComponent(p, 0) == 1 && at(suture, p).norm() == 0.0);
-      CHECK(Eigen::Vector3d(out->GetPoint(p)).x() < 1.0); // posterior: θ = 180° lies on −x
+      const double theta = landmarks.Frame.AngleDegrees(Eigen::Vector3d(out->GetPoint(p)));
+      CHECK(theta > anterolateral && theta < posteromedial);
       largestShare = std::max(largestShare, at(plication, p).norm());
     }
     if (annulus->GetComponent(p, 0) == 1)
@@ -474,6 +483,116 @@ void TestSampleValve(const std::string& name)
   }
 }
 
+/// The removed elements of @p clip that lie on the anterior leaflet (@p anterior) or on the
+/// posterior one.
+long RemovedOn(vtkResectionClip* clip, bool anterior)
+{
+  vtkUnstructuredGrid* removed = clip->GetOutput(1);
+  vtkDataArray* set = removed->GetCellData()->GetArray("ELSET_ANTERIOR");
+  long count = 0;
+  for (vtkIdType c = 0; set && c < removed->GetNumberOfCells(); ++c)
+  {
+    count += (set->GetComponent(c, 0) == 1) == anterior;
+  }
+  return count;
+}
+
+/// The segment presets (placed in the valve frame) on every member of the valve family, closed
+/// valves included, whose leaflets meet off the valve axis: a P2 strip removes posterior tissue
+/// only, without a warning, and its plication keeps every annulus edge below 1.5 × its length;
+/// an A2 wedge removes anterior tissue only.
+void TestFamilyPresets(const std::string& directory)
+{
+  const std::vector<mitraltest::FamilyValve> family = mitraltest::ReadFamily(directory);
+  CHECK(family.size() >= 20);
+  int plicated = 0, closed = 0;
+  for (const mitraltest::FamilyValve& valve : family)
+  {
+    vtkNew<vtkPointCloudToLeaflet> leaflet;
+    leaflet->SetInputData(mitraltest::ReadCloudCsv(valve.Csv));
+    leaflet->SetCircumferentialPoints(valve.Columns);
+    leaflet->SetSmoothing(valve.Smooth ? 0.0 : mitraltest::FamilyNoisySmoothing);
+    for (const bool strip : { true, false })
+    {
+      vtkNew<mitraltest::MessageCatcher> catcher;
+      vtkNew<vtkResectionClip> clip;
+      catcher->Watch(clip);
+      clip->SetInputConnection(leaflet->GetOutputPort());
+      clip->SetTechnique(strip ? vtkResectionClip::QUADRANGULAR : vtkResectionClip::TRIANGULAR);
+      clip->SetSegment(strip ? vtkResectionClip::SEGMENT_P2 : vtkResectionClip::SEGMENT_A2);
+      clip->Update();
+      vtkUnstructuredGrid* out = clip->GetOutput();
+      const long wrongLeaflet = RemovedOn(clip, strip);
+      const long ownLeaflet = RemovedOn(clip, !strip);
+      std::cout << valve.Name << (strip ? " P2 strip" : " A2 wedge") << ": " << ownLeaflet
+                << " elements removed from its leaflet, " << wrongLeaflet << " from the other\n";
+      CHECK(catcher->Error.empty() && catcher->Warning.empty());
+      CHECK(out->GetNumberOfCells() > 0 && ownLeaflet > 0 && wrongLeaflet == 0);
+      if (!catcher->Warning.empty() || !catcher->Error.empty())
+      {
+        std::cout << catcher->Warning << catcher->Error;
+      }
+      if (strip && out->GetNumberOfCells() > 0)
+      {
+        CheckPlication(valve.Name, out);
+        ++plicated;
+        closed += valve.Closed;
+      }
+    }
+  }
+  CHECK(plicated == static_cast<int>(family.size()));
+  CHECK(closed >= 1);
+}
+
+/// The same plication on a rigidly moved P2 sample: the shares turn with the valve, and every
+/// annulus edge still stretches by less than half.
+void TestMovedPlication()
+{
+  vtkSmartPointer<vtkPolyData> cloud = mitraltest::ReadCloudCsv(DataDir + "/p2_prolapse.csv");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.rotate(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -0.8, 0.5).normalized()));
+  pose.pretranslate(Eigen::Vector3d(35.0, -70.0, 12.0));
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
+  {
+    const Eigen::Vector3d q = pose * Eigen::Vector3d(cloud->GetPoint(k));
+    points->InsertNextPoint(q.data());
+  }
+  moved->SetPoints(points);
+  vtkSmartPointer<vtkUnstructuredGrid> results[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    vtkNew<vtkPointCloudToLeaflet> leaflet;
+    leaflet->SetInputData(k == 0 ? cloud : moved);
+    vtkNew<vtkResectionClip> clip;
+    clip->SetInputConnection(leaflet->GetOutputPort());
+    clip->SetTechniqueToQuadrangular();
+    clip->SetSegment(vtkResectionClip::SEGMENT_P2);
+    clip->Update();
+    results[k] = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    results[k]->ShallowCopy(clip->GetOutput());
+    CheckPlication(k == 0 ? "p2_prolapse (P2 preset)" : "p2_prolapse moved (P2 preset)",
+                   results[k]);
+  }
+  CHECK(results[0]->GetNumberOfPoints() == results[1]->GetNumberOfPoints());
+  vtkDataArray* a = results[0]->GetPointData()->GetArray("PlicationDisplacement");
+  vtkDataArray* b = results[1]->GetPointData()->GetArray("PlicationDisplacement");
+  CHECK(a && b);
+  double worst = 0.0;
+  for (vtkIdType p = 0;
+       a && b && p < results[0]->GetNumberOfPoints() && p < results[1]->GetNumberOfPoints();
+       ++p)
+  {
+    worst = std::max(
+      worst,
+      (pose.linear() * Eigen::Vector3d(a->GetTuple3(p)) - Eigen::Vector3d(b->GetTuple3(p))).norm());
+  }
+  std::cout << "moved pose: plication shares differ by " << worst << " mm from the moved ones\n";
+  CHECK(worst < 1e-6);
+}
+
 void TestBadInput()
 {
   vtkSmartPointer<vtkUnstructuredGrid> leaflet = Leaflet("normal_valve");
@@ -536,6 +655,11 @@ int main(int argc, char* argv[])
   for (const char* name : { "normal_valve", "dilated_annulus", "p2_prolapse" })
   {
     TestSampleValve(name);
+  }
+  TestMovedPlication();
+  if (argc > 2)
+  {
+    TestFamilyPresets(argv[2]);
   }
   TestBadInput();
   return mitraltest::Finish("TestResectionClipFilter");

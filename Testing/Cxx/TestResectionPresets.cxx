@@ -119,6 +119,27 @@ void TestTriangular(const Eigen::Isometry3d& motion)
   CHECK(Removed(placed, motion * (apex + 0.05 * (edge - apex))));
   CHECK(!Removed(placed, motion * (apex - 0.05 * (edge - apex)))); // above the apex: kept
   CHECK(!Removed(placed, motion * Point3(-6.0, 0.0, -12.0)));       // the posterior free edge
+
+  // Given the leaflet's nodes, the apex moves to the nearest one: both planes pass through it.
+  const Point3 node = apex + Point3(0.3, 0.2, -0.1);
+  const std::vector<Point3> nodes = { motion * rim, motion * node, motion * edge };
+  CHECK(PlaceSegmentResection(valve.Landmarks,
+                              valve.Annulus,
+                              valve.FreeEdge,
+                              Segment::A2,
+                              ResectionShape::Triangular,
+                              6.0,
+                              placed,
+                              &error,
+                              nodes));
+  int through = 0;
+  for (const HalfSpace& h : placed.Region)
+  {
+    through += std::fabs(h.Value(motion * node)) < 1e-9;
+  }
+  CHECK(through == 2);
+  CHECK(Removed(placed, motion * (edge + Point3(0.0, 2.9, 0.0))));
+  CHECK(!Removed(placed, motion * (edge + Point3(0.0, 3.1, 0.0))));
 }
 
 void TestBadInput()

@@ -6,6 +6,7 @@
 // the same within the tolerance once the grid and the planes are moved rigidly.
 #include "FlatLeafletGrid.h"
 #include "Resection.h"
+#include "ShellTopology.h"
 #include "SuturePairing.h"
 #include "TestHarness.h"
 
@@ -194,6 +195,45 @@ void TestTolerance()
   const mitral::ResectionResult snapped = Run(flatleaflet::Shell(), region, 0.2);
   CHECK(snapped.Cut.NewNodes.empty() && snapped.Measures.SnappedNodeCount == 7);
 }
+
+/// Elements that may not be removed stay whole even inside the region, and the mesh stays
+/// conforming: the strip 4.5 < x < 7.5 with only the rows below z = −3 removable takes a 3 × 3 mm
+/// notch out of the free edge, and the kept elements above it take the new nodes on their edges.
+void TestRemovable()
+{
+  const mitral::ResectionInput mesh = flatleaflet::Shell();
+  std::vector<mitral::HalfSpace> region;
+  CHECK(mitral::MakeBoxResectionRegion({ 6, 0, -3 }, { 3, 2, 10 }, { 0, 0, 0 }, region, nullptr));
+  std::vector<char> removable;
+  for (int c = 0; c + 1 < Columns; ++c)
+  {
+    for (int r = 0; r + 1 < Rows; ++r)
+    {
+      removable.push_back(r >= 3);
+    }
+  }
+  const mitral::SurfaceCut cut = mitral::CutSurface(
+    mesh.Nodes, mesh.ShellOffsets, mesh.ShellConnectivity, region, 0.0, removable);
+  const double removedArea = KeptArea(cut, cut.Removed);
+  std::vector<std::vector<int>> kept;
+  for (const mitral::CutFace& face : cut.Kept)
+  {
+    kept.push_back(face.Nodes);
+  }
+  const double boundary =
+    mitral::ShellTopology::Length(mitral::ShellTopology(kept).BoundaryEdges(), cut.Nodes);
+  std::cout << "removable rows only: removed " << removedArea << " mm2, kept boundary " << boundary
+            << " mm\n";
+  CHECK_NEAR(removedArea, 9.0, 1e-9);
+  CHECK_NEAR(KeptArea(cut, cut.Kept), 72.0 - 9.0, 1e-9);
+  // The outer boundary (36 mm) less the notch's 3 mm of free edge, plus its three 3 mm sides:
+  // no edge of a kept element is left beside the split edges of its removable neighbours.
+  CHECK_NEAR(boundary, 36.0 - 3.0 + 9.0, 1e-9);
+  for (const mitral::CutFace& face : cut.Removed)
+  {
+    CHECK(removable[static_cast<std::size_t>(face.Parent)]);
+  }
+}
 }
 
 int main()
@@ -201,5 +241,6 @@ int main()
   TestDiagonalWedge();
   TestColumnStrip();
   TestTolerance();
+  TestRemovable();
   return mitraltest::Finish("TestSurfaceCut");
 }
