@@ -71,20 +71,16 @@ add_test(NAME filters.TestRigidMotion
   COMMAND TestRigidMotion "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
 set_tests_properties(filters.TestValveFamily filters.TestRigidMotion
   PROPERTIES FIXTURES_REQUIRED valve_family)
-# Resection on the samples, and the P2 preset's annular plication on the family and a moved pose.
-add_executable(TestResectionClipFilter TestResectionClipFilter.cxx)
-target_link_libraries(TestResectionClipFilter PRIVATE MitralKit::Filters MitralKit::Core
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::nlohmannjson)
-add_test(NAME filters.TestResectionClipFilter
-  COMMAND TestResectionClipFilter "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
-set_tests_properties(filters.TestResectionClipFilter PROPERTIES FIXTURES_REQUIRED valve_family)
-# Edge-to-edge repair on the samples, the family and a moved pose.
-add_executable(TestEdgeToEdgeRepairFilter TestEdgeToEdgeRepairFilter.cxx)
-target_link_libraries(TestEdgeToEdgeRepairFilter PRIVATE MitralKit::Filters MitralKit::Core
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::nlohmannjson)
-add_test(NAME filters.TestEdgeToEdgeRepairFilter
-  COMMAND TestEdgeToEdgeRepairFilter "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
-set_tests_properties(filters.TestEdgeToEdgeRepairFilter PROPERTIES FIXTURES_REQUIRED valve_family)
+# Resection (the presets' plication on the family and a moved pose) and edge-to-edge repair (the
+# samples, the family and a moved pose).
+foreach(test IN ITEMS TestResectionClipFilter TestEdgeToEdgeRepairFilter)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE MitralKit::Filters MitralKit::Core VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::nlohmannjson)
+  add_test(NAME filters.${test}
+    COMMAND ${test} "${PROJECT_SOURCE_DIR}/Data" "${MITRALKIT_FAMILY_DIR}")
+  set_tests_properties(filters.${test} PROPERTIES FIXTURES_REQUIRED valve_family)
+endforeach()
 
 # The column count read from the cloud's order, on the samples and the valve family.
 add_executable(TestCloudOrdering TestCloudOrdering.cxx)

@@ -15,6 +15,8 @@
 
 #include "vtkStaticCellLocator.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -23,6 +25,23 @@
 
 namespace mitraltest
 {
+/// The points of @p cloud moved rigidly by @p pose (a cloud's points only, as a tracer gives it).
+inline vtkSmartPointer<vtkPolyData> MovedCloud(vtkPolyData* cloud, const Eigen::Isometry3d& pose)
+{
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
+  {
+    Eigen::Vector3d p;
+    cloud->GetPoint(k, p.data());
+    const Eigen::Vector3d q = pose * p;
+    points->InsertNextPoint(q.data());
+  }
+  moved->SetPoints(points);
+  return moved;
+}
+
 /// Records the errors and warnings an observed object emits (instead of printing them), each
 /// kind appended in order.
 class MessageCatcher : public vtkCommand

@@ -226,29 +226,13 @@ double CheckRinged(const std::string& name,
   return worst;
 }
 
-vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* cloud, const Eigen::Isometry3d& pose)
-{
-  auto moved = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
-  {
-    Eigen::Vector3d p;
-    cloud->GetPoint(k, p.data());
-    const Eigen::Vector3d q = pose * p;
-    points->InsertNextPoint(q.data());
-  }
-  moved->SetPoints(points);
-  return moved;
-}
-
 void CheckRigidMotion(const std::string& name, vtkPolyData* cloud, int columns)
 {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.rotate(Eigen::AngleAxisd(1.9, Eigen::Vector3d(0.4, -0.7, 0.6).normalized()));
   pose.pretranslate(Eigen::Vector3d(52.0, -31.0, 77.0));
   auto reference = Leaflet(cloud, columns, false);
-  auto moved = Leaflet(Moved(cloud, pose), columns, false);
+  auto moved = Leaflet(mitraltest::MovedCloud(cloud, pose), columns, false);
   for (int type : { vtkAnnuloplasty::COMPLETE, vtkAnnuloplasty::POSTERIOR_BAND })
   {
     const Ringed a = Ring(reference, type, vtkAnnuloplasty::SADDLE, 0.0);
@@ -332,7 +316,7 @@ void CheckLargeMotionWarning(vtkPolyData* cloud)
 {
   Eigen::Isometry3d twice = Eigen::Isometry3d::Identity();
   twice.linear() *= 2.0;
-  auto big = Leaflet(Moved(cloud, twice), 36, false);
+  auto big = Leaflet(mitraltest::MovedCloud(cloud, twice), 36, false);
   vtkNew<mitraltest::MessageCatcher> catcher;
   const Ringed out = Ring(big, vtkAnnuloplasty::COMPLETE, vtkAnnuloplasty::SADDLE, 24.0, catcher);
   std::cout << "ring 24 on the doubled valve: largest motion "

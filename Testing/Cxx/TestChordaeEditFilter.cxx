@@ -40,22 +40,6 @@ namespace
 {
 using Configure = std::function<void(vtkChordaeEdit*)>;
 
-vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* cloud, const Eigen::Isometry3d& pose)
-{
-  auto moved = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
-  {
-    Eigen::Vector3d p;
-    cloud->GetPoint(k, p.data());
-    const Eigen::Vector3d q = pose * p;
-    points->InsertNextPoint(q.data());
-  }
-  moved->SetPoints(points);
-  return moved;
-}
-
 vtkSmartPointer<vtkUnstructuredGrid> WithChordae(vtkPolyData* cloud, int columns)
 {
   vtkNew<vtkPointCloudToLeaflet> leaflet;
@@ -491,7 +475,7 @@ int main(int argc, char* argv[])
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.rotate(Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
   pose.pretranslate(Eigen::Vector3d(41.0, -17.0, 120.0));
-  auto moved = WithChordae(Moved(cloud, pose), 36);
+  auto moved = WithChordae(mitraltest::MovedCloud(cloud, pose), 36);
   const std::vector<Eigen::Vector3d> movedNodes = CheckP2(moved, "moved", 3);
   CHECK(movedNodes.size() == nodes.size());
   for (std::size_t k = 0; k < nodes.size() && k < movedNodes.size(); ++k)

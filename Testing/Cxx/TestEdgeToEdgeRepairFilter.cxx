@@ -485,17 +485,7 @@ void TestMoved()
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.rotate(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -0.8, 0.5).normalized()));
   pose.pretranslate(Eigen::Vector3d(35.0, -70.0, 12.0));
-  auto moved = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
-  {
-    Eigen::Vector3d p;
-    cloud->GetPoint(k, p.data());
-    const Eigen::Vector3d q = pose * p;
-    points->InsertNextPoint(q.data());
-  }
-  moved->SetPoints(points);
+  vtkSmartPointer<vtkPolyData> moved = mitraltest::MovedCloud(cloud, pose);
   for (double position : { 0.0, 35.0, -40.0 })
   {
     auto reference = Stitch(Leaflet(cloud), position);

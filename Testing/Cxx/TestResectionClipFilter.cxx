@@ -552,15 +552,7 @@ void TestMovedPlication()
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.rotate(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -0.8, 0.5).normalized()));
   pose.pretranslate(Eigen::Vector3d(35.0, -70.0, 12.0));
-  auto moved = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
-  {
-    const Eigen::Vector3d q = pose * Eigen::Vector3d(cloud->GetPoint(k));
-    points->InsertNextPoint(q.data());
-  }
-  moved->SetPoints(points);
+  vtkSmartPointer<vtkPolyData> moved = mitraltest::MovedCloud(cloud, pose);
   vtkSmartPointer<vtkUnstructuredGrid> results[2];
   for (int k = 0; k < 2; ++k)
   {

@@ -106,22 +106,6 @@ Chain Run(vtkPolyData* cloud, int columns, bool resect, const Eigen::Isometry3d&
   return chain;
 }
 
-vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* cloud, const Eigen::Isometry3d& pose)
-{
-  auto moved = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType k = 0; k < cloud->GetNumberOfPoints(); ++k)
-  {
-    Eigen::Vector3d p;
-    cloud->GetPoint(k, p.data());
-    const Eigen::Vector3d q = pose * p;
-    points->InsertNextPoint(q.data());
-  }
-  moved->SetPoints(points);
-  return moved;
-}
-
 void CheckPose(const std::string& name,
                vtkPolyData* cloud,
                int columns,
@@ -138,7 +122,7 @@ void CheckPose(const std::string& name,
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.rotate(Eigen::AngleAxisd(0.9 + 1.7 * seed, axis));
   pose.pretranslate(Eigen::Vector3d(40.0 * std::cos(a), -60.0 + 25.0 * seed, 80.0 * std::sin(a)));
-  const Chain moved = Run(Moved(cloud, pose), columns, resect, pose, segment);
+  const Chain moved = Run(mitraltest::MovedCloud(cloud, pose), columns, resect, pose, segment);
   if (resect)
   {
     CHECK(reference.Metrics.count("CutEdge1Length") && reference.Metrics.count("CutEdge2Length"));
