@@ -3,9 +3,12 @@
 
 #include "AnnuloplastyRing.h"
 #include "FEModel.h"
+#include "MeshTransfer.h"
 #include "MitralArrays.h"
 #include "MitralDeckModel.h"
 #include "MitralParallel.h"
+#include "ShellTopology.h"
+#include "SutureLineFollowing.h"
 
 #include "vtkCellArray.h"
 #include "vtkFieldData.h"
@@ -49,6 +52,67 @@ std::vector<Point3> EarlierAnnulusMotion(vtkPointData* pd, vtkIdType count)
     }
   }
   return motion;
+}
+
+/// Moves the suture line of a resection before the ring with the ring (mitral::SutureLineShares):
+/// each side of the cut is the chain of the kept leaflet's boundary edges between its nodes
+/// (NSET_CUT_EDGE_1, NSET_CUT_EDGE_2); every node of it off the annulus whose share is not zero
+/// gets its whole motion (the earlier repairs' and its share) in @p displacement, and is a member
+/// of the returned set.
+std::vector<char> FollowRingAlongSutureLine(vtkUnstructuredGrid* input,
+                                            const mitral::RingValve& valve,
+                                            const mitral::RingPlacement& ring,
+                                            const std::vector<Point3>& earlier,
+                                            std::vector<Point3>& displacement)
+{
+  const vtkIdType count = input->GetNumberOfPoints();
+  std::vector<char> members(static_cast<std::size_t>(count), 0);
+  vtkPointData* pd = input->GetPointData();
+  vtkDataArray* freeEdge = pd->GetArray("NSET_FREE_EDGE");
+  const auto& kinds = mitral::RepairMotionKinds();
+  const auto suture = std::find_if(kinds.begin(),
+                                   kinds.end(),
+                                   [](const mitral::RepairMotionKind& kind)
+                                   { return kind.Field == &mitral::FEModel::SutureDisplacement; });
+  const std::string prefix = std::string("NSET_") + suture->SetPrefix;
+  mitral::SutureLineInput line;
+  line.AnnulusNodes = valve.AnnulusNodes;
+  for (std::size_t k = 0; k < valve.AnnulusNodes.size(); ++k)
+  {
+    line.RingMotion.push_back(ring.Mapped.Covered[k] ? ring.Mapped.Displacement[k]
+                                                     : Point3::Zero());
+  }
+  for (vtkIdType p = 0; p < count; ++p)
+  {
+    Point3 x;
+    input->GetPoint(p, x.data());
+    line.Nodes.push_back(x + earlier[static_cast<std::size_t>(p)]);
+    if (mitral::InSet(freeEdge, p))
+    {
+      line.FreeEdgeNodes.push_back(static_cast<int>(p));
+    }
+  }
+  const mitral::ShellSplit cells = mitral::SplitShells(input);
+  const mitral::ShellTopology shells(cells.ShellOffsets, cells.ShellConnectivity);
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    const char* name = pd->GetArrayName(a);
+    vtkDataArray* side = pd->GetArray(a);
+    if (!name || std::string(name).rfind(prefix, 0) != 0 || !side)
+    {
+      continue;
+    }
+    const auto chains = mitral::ShellTopology::Chains(
+      shells.BoundaryEdgesWithin([side](int node) { return mitral::InSet(side, node); }));
+    line.Sides.insert(line.Sides.end(), chains.begin(), chains.end());
+  }
+  for (const std::pair<int, Point3>& share : mitral::SutureLineShares(line))
+  {
+    const auto node = static_cast<std::size_t>(share.first);
+    displacement[node] = earlier[node] + share.second;
+    members[node] = 1;
+  }
+  return members;
 }
 
 void MakeRingTube(const std::vector<Point3>& line, bool closed, double radius, vtkPolyData* tube)
@@ -205,6 +269,18 @@ int vtkAnnuloplasty::RequestData(vtkInformation*,
     const auto node = static_cast<std::size_t>(valve.AnnulusNodes[k]);
     displacement[node] =
       earlier[node] + (ring.Mapped.Covered[k] ? ring.Mapped.Displacement[k] : Point3::Zero());
+  }
+  // A resection's suture line follows the ring (SutureLineFollowing.h).
+  const std::vector<char> sutureLine =
+    FollowRingAlongSutureLine(input, valve, ring, earlier, displacement);
+  const std::string sutureLineSet = std::string("NSET_") + mitral::RingSutureLineSet;
+  if (std::find(sutureLine.begin(), sutureLine.end(), 1) != sutureLine.end())
+  {
+    output->GetPointData()->AddArray(mitral::NewSetArray(sutureLineSet, sutureLine));
+  }
+  else
+  {
+    output->GetPointData()->RemoveArray(sutureLineSet.c_str());
   }
   output->GetPointData()->AddArray(mitral::NewVectorArray("AnnulusDisplacement", displacement));
   for (const std::string& warning : ring.Warnings)

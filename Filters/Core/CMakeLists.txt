@@ -23,7 +23,7 @@ add_library(MitralKitCore STATIC
   ResectionPresets.cxx
   Resection.cxx AnnularPlication.cxx
   EdgeToEdgeStitch.cxx
-  AnnuloplastyRing.cxx
+  AnnuloplastyRing.cxx SutureLineFollowing.cxx
   ModelPacking.cxx
   ValveMeasures.cxx
   AnnulusHeight.cxx ClosureMeasures.cxx

@@ -27,7 +27,8 @@ set(core_tests
   TestDeckModelBuilder
   TestSurfaceCut
   TestScallopClefts
-  TestAnnularPlication)
+  TestAnnularPlication
+  TestSutureLineFollowing)
 foreach(test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE MitralKit::Core)

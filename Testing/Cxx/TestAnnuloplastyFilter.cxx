@@ -125,6 +125,58 @@ std::vector<int> LeafletSide(vtkUnstructuredGrid* valve)
   return side;
 }
 
+/// After a resection the suture line follows the ring: its nodes are cut-edge nodes off the
+/// annulus, each moves beyond the suture by no more than the largest ring motion @p largest, and
+/// the two sides still meet node for node.
+void CheckSutureLine(const std::string& name, vtkUnstructuredGrid* valve, double largest)
+{
+  vtkPointData* pd = valve->GetPointData();
+  vtkDataArray* line = pd->GetArray("NSET_ANNULUS_SUTURE_LINE");
+  vtkDataArray* annulus = pd->GetArray("NSET_ANNULUS");
+  vtkDataArray* side1 = pd->GetArray("NSET_CUT_EDGE_1");
+  vtkDataArray* side2 = pd->GetArray("NSET_CUT_EDGE_2");
+  vtkDataArray* suture = pd->GetArray("SutureDisplacement");
+  vtkDataArray* ring = pd->GetArray("AnnulusDisplacement");
+  CHECK(side1 && side2 && suture && ring);
+  if (!side1 || !side2 || !suture || !ring)
+  {
+    return;
+  }
+  // Where the repairs leave a node: the ring step's motion where it drives the node, else the
+  // suture's.
+  const auto final = [&](vtkIdType p) -> Point3
+  {
+    const bool driven = InSet(line, p) || InSet(annulus, p);
+    return Point3(valve->GetPoint(p)) + Point3((driven ? ring : suture)->GetTuple3(p));
+  };
+  int members = 0;
+  double worstGap = 0.0, largestShare = 0.0;
+  for (vtkIdType p = 0; p < valve->GetNumberOfPoints(); ++p)
+  {
+    if (!InSet(line, p))
+    {
+      continue;
+    }
+    ++members;
+    CHECK((InSet(side1, p) || InSet(side2, p)) && !InSet(annulus, p));
+    const double share = (Point3(ring->GetTuple3(p)) - Point3(suture->GetTuple3(p))).norm();
+    largestShare = std::max(largestShare, share);
+    CHECK(share > 0.0 && share <= largest);
+    // Its partner across the cut, on the other side, ends where it does.
+    vtkDataArray* other = InSet(side1, p) ? side2 : side1;
+    double gap = HUGE_VAL;
+    for (vtkIdType q = 0; q < valve->GetNumberOfPoints(); ++q)
+    {
+      gap = InSet(other, q) ? std::min(gap, (final(q) - final(p)).norm()) : gap;
+    }
+    worstGap = std::max(worstGap, gap);
+  }
+  std::cout << name << ": " << members << " suture-line nodes follow the ring by up to "
+            << largestShare << " mm; the sides meet within " << worstGap << " mm\n";
+  CHECK(members >= 10);
+  CHECK(worstGap < 1e-9);
+}
+
 /// Checks one ringed valve against the ring rebuilt from its field data; returns the worst
 /// distance of a covered node from the ring.
 double CheckRinged(const std::string& name,
@@ -136,9 +188,13 @@ double CheckRinged(const std::string& name,
   vtkUnstructuredGrid* valve = out.Valve;
   CHECK(valve->GetNumberOfPoints() == input->GetNumberOfPoints());
   CHECK(valve->GetNumberOfCells() == input->GetNumberOfCells());
-  // Every array passes through, and only AnnulusDisplacement is added.
+  // Every array passes through, and only AnnulusDisplacement is added, with the suture line
+  // that follows the ring after a resection.
+  vtkDataArray* sutureLine = valve->GetPointData()->GetArray("NSET_ANNULUS_SUTURE_LINE");
+  vtkDataArray* suture = input->GetPointData()->GetArray("SutureDisplacement");
+  CHECK((sutureLine != nullptr) == (suture != nullptr));
   CHECK(valve->GetPointData()->GetNumberOfArrays() ==
-        input->GetPointData()->GetNumberOfArrays() + 1);
+        input->GetPointData()->GetNumberOfArrays() + (sutureLine ? 2 : 1));
   CHECK(valve->GetCellData()->GetNumberOfArrays() == input->GetCellData()->GetNumberOfArrays());
   for (int a = 0; a < input->GetPointData()->GetNumberOfArrays(); ++a)
   {
@@ -182,7 +238,7 @@ double CheckRinged(const std::string& name,
     largest = std::max(largest, u.norm());
     if (!InSet(annulus, p))
     {
-      CHECK(u.norm() == 0.0);
+      CHECK(InSet(sutureLine, p) || u.norm() == 0.0);
       continue;
     }
     // A band holds the posterior annulus and leaves the anterior one alone; a node at a
@@ -197,6 +253,10 @@ double CheckRinged(const std::string& name,
     }
     ++covered;
     worst = std::max(worst, mitral::DistanceToPolyline(frame.ToValve(x + u), line));
+  }
+  if (sutureLine)
+  {
+    CheckSutureLine(name, valve, largest);
   }
   CHECK_NEAR(FieldValue(valve, "MaximumAnnulusDisplacement"), largest, 1e-12);
   CHECK(worst < 1e-6);

@@ -2,7 +2,9 @@
 ChordaeGenerator -> Annuloplasty. Checks the properties, the AnnulusDisplacement array, the
 field data (the AP diameter after the ring is the ring's), the ring tube on output 1, a fixed
 size, a posterior band and a bad size; then closes the ringed and the unringed valve with
-ValveClosure and prints the coaptation and regurgitant orifice areas of both."""
+ValveClosure and prints the coaptation and regurgitant orifice areas of both. Last, a ring
+after a P2 resection of the P2-prolapse sample: the suture line follows the ring, and the closed
+valve's tissue next to it is not overstretched."""
 import os
 import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -161,6 +163,34 @@ def main():
     check(ringed["RegurgitantOrificeArea"] < unringed["RegurgitantOrificeArea"],
           "the ringed valve does not leak less (%.2f vs %.2f mm2)" % (
               ringed["RegurgitantOrificeArea"], unringed["RegurgitantOrificeArea"]))
+    check_ring_after_resection()
+
+
+def check_ring_after_resection():
+    """P2 quadrangular resection, chordae, the automatic ring, closure at 120 mmHg."""
+    from paraview.simple import CSVReader
+    leaflet = PointCloudToLeaflet(Input=CSVReader(FileName=[mitraltest.sample("p2_prolapse")]))  # noqa: F821
+    resection = ResectionClip(Input=leaflet, Technique="Quadrangular", Segment="P2")  # noqa: F821
+    ring = Annuloplasty(Input=ChordaeGenerator(Input=resection))  # noqa: F821
+    valve = fetch(ring)
+    data = valve.GetPointData()
+    line = data.GetArray("NSET_ANNULUS_SUTURE_LINE")
+    check(line is not None, "no NSET_ANNULUS_SUTURE_LINE after a resection and a ring")
+    members = [p for p in range(valve.GetNumberOfPoints()) if line.GetValue(p) == 1]
+    sides = [data.GetArray("NSET_CUT_EDGE_%d" % k) for k in (1, 2)]
+    check(len(members) >= 10 and all(sides[0].GetValue(p) or sides[1].GetValue(p) for p in members),
+          "the suture line's %d nodes are not cut-edge nodes" % len(members))
+    closure = ValveClosure(Input=ring)  # noqa: F821
+    closure.UpdatePipeline(120.0)
+    rows = measures(closure)
+    strain = fetch(closure).GetCellData().GetArray("MembraneStrain").GetRange(0)[1]
+    print("p2_prolapse, P2 resection and ring %g: converged %d, largest MembraneStrain %.3f, "
+          "MaxMembraneStress %.1f MPa" % (field(valve, "RingSize"), rows["Converged"], strain,
+                                          rows["MaxMembraneStress"]))
+    check(rows["Converged"] == 1, "the ring after the resection did not converge")
+    # Held where the suture left it, the suture line had stretched the element below the moved
+    # annulus to a strain of 0.8 (at a 6 mm width); following the ring, the largest is 0.3.
+    check(strain < 0.4, "largest MembraneStrain %.3f after the resection and the ring" % strain)
 
 
 mitraltest.run(main)
