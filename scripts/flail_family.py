@@ -25,6 +25,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("family", help="folder of the family's NAME.csv clouds")
     parser.add_argument("--only", default="", help="comma-separated valve names (default: all)")
+    parser.add_argument("--check", action="store_true",
+                        help="exit with status 1 unless every closure reaches 120 mmHg")
     args = parser.parse_args()
     from mitralkit import MitralKitFilters as filters
     import plan_repair
@@ -61,6 +63,10 @@ def main():
           "higher than as traced on %d; %.0f s" % (
               len(clouds), counts["converged"], counts["closures"], counts["flail above 2 mm"],
               counts["flail rises"], time.perf_counter() - started))
+    if args.check:
+        failed = counts["closures"] - counts["converged"]
+        print("PASSED" if failed == 0 else "FAILED: %d closures stopped short of 120 mmHg" % failed)
+        sys.exit(1 if failed else 0)
 
 
 if __name__ == "__main__":

@@ -71,6 +71,17 @@ constexpr double PredictorLimit = 30.0;
 constexpr int StagnationWindow = 5000;
 constexpr int StagnationPerNode = 2;
 constexpr double StagnationProgress = 0.9;
+/// A step that stagnates is given one more window with its damping this many
+/// times Underwood's (at most the 1.9 cap) before it stops. A flail scallop
+/// held by two neochordae, its free edge loose between them, under the
+/// follower pressure (a load that turns with the tissue, so not the gradient
+/// of an energy) keeps ringing: on the valve family's d01 and p04 the residual
+/// rose and fell between 1 and 3 % of the load for the whole window, the
+/// kinetic damping's resets never catching the mode that rings. More damping
+/// brings the iteration closer to a preconditioned descent, which settles
+/// there: both reach 120 mmHg. A step that converges without it is not
+/// touched, so neither is any figure of a closure that converged before.
+constexpr double StagnationDampingBoost = 4.0;
 /// Gauss–Seidel sweeps that bring the chordae's branch points to the balance
 /// of their cables after every iteration (ChordaeCables.h). On the normal
 /// sample's repairs, with 1 sweep the 24 mm ring stalls in its first load step;
@@ -615,6 +626,7 @@ bool Solver::Relax(double pressure,
   // checkpoints (oldest first).
   double best = std::numeric_limits<double>::infinity();
   double checkpoints[2] = { best, best };
+  bool boosted = false; // the step's extra window, with StagnationDampingBoost
   this->Stagnated = false;
   for (int it = 0; it < this->Options.MaximumIterations; ++it)
   {
@@ -667,6 +679,7 @@ bool Solver::Relax(double pressure,
     {
       const double lambda = change / massNorm;
       damping = lambda > 0.0 ? std::min(DampingScale * 2.0 * std::sqrt(lambda), 1.9) : 0.0;
+      damping = boosted ? std::min(StagnationDampingBoost * damping, 1.9) : damping;
     }
     if (!ramping && residual <= this->Options.Tolerance * (ramp ? PrescribedToleranceFactor : 1.0))
     {
@@ -675,7 +688,12 @@ bool Solver::Relax(double pressure,
     best = std::min(best, residual);
     if (it > 0 && it % (this->Stagnation / 2) == 0)
     {
-      if (!ramping && best > StagnationProgress * checkpoints[0])
+      if (!ramping && best > StagnationProgress * checkpoints[0] && !boosted)
+      {
+        boosted = true;
+        best = checkpoints[0] = checkpoints[1] = std::numeric_limits<double>::infinity();
+      }
+      else if (!ramping && best > StagnationProgress * checkpoints[0])
       {
         this->Stagnated = true;
         return false;

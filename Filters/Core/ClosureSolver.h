@@ -128,7 +128,9 @@
  * the default 1e-2 places every node within 0.022 mm (0.04 h) of the 1e-4 solution. A step that
  * does not converge in MaximumIterations, or whose best residual has fallen by less than 10 %
  * over its last 5000 iterations (2 per free node on a finer mesh: no equilibrium within
- * reach), stops the solve: the last converged state is kept,
+ * reach) and then again over one more such window with four times the damping (which settles
+ * a flail scallop ringing under the follower pressure), stops the solve: the last converged
+ * state is kept,
  * Converged is false and a warning names the pressure reached. Non-finite numbers stop it the
  * same way, so no state holds NaN. Cost: O(nodes + elements + contact pairs) per iteration.
  * The membrane and hinge loops run on ClosureOptions::Threads threads: each element writes its

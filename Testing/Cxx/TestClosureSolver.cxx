@@ -962,7 +962,8 @@ void TestBadInput()
   }
   // No equilibrium within reach: a disc held by one rim node under a follower pressure swings
   // about it for ever. The step stops once its best residual has fallen by less than 10 % in
-  // 5000 iterations, long before the iteration cap, and says so.
+  // 5000 iterations, and again in one more window with four times the damping, long before the
+  // iteration cap, and says so.
   {
     FEModel pinned = Disc(10.0, 6);
     pinned.NodeSets = { { "ANNULUS", { pinned.GetNumberOfNodes() - 1 } } };
@@ -974,8 +975,8 @@ void TestBadInput()
     CHECK(r.Error.empty());
     CHECK(!r.Converged);
     CHECK(!r.Aborted);
-    CHECK(r.Iterations >= 5000);
-    CHECK(r.Iterations <= 12500);
+    CHECK(r.Iterations >= 10000);
+    CHECK(r.Iterations <= 17500);
     CHECK(r.Iterations < loose.MaximumIterations);
     CHECK(!r.Warnings.empty() &&
           r.Warnings.back().find("less than 10 % lower over the last 5000 iterations") !=

@@ -176,6 +176,14 @@ mitral_python_test(mpi.CohortQueue2Ranks
   ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}"
   TIMEOUT 180)
 set_tests_properties(mpi.CohortQueue2Ranks PROPERTIES FIXTURES_REQUIRED cohort_queue)
+# A flail P2 held by two neochordae on the family's dilated d01 and P1-prolapse p04: the closures
+# whose residual rang under the follower pressure until a stagnating step got more damping.
+mitral_python_test(closure.FlailNeochordae
+  COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/flail_family.py"
+          "${CMAKE_BINARY_DIR}/valve_family" --only d01_dilated_p160_48x12,p04_prolapse_P1_40x9 --check
+  ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}"
+  TIMEOUT 300)
+set_tests_properties(closure.FlailNeochordae PROPERTIES FIXTURES_REQUIRED valve_family)
 # cohort.Queue writes every repair procedure's deck, in both dialects, for the meshio check.
 set(repair_decks "")
 foreach(valve n02_dshape_24x8 a03_asym_70_285_30x10 x01_noisy_jitter_36x10 c03_closed_posed_40x10 traced_normal)
