@@ -536,7 +536,7 @@ ResectionResult Resect(const ResectionInput& mesh, const ResectionOptions& optio
                                   &result.NoPairReason);
   if (result.Paired)
   {
-    EqualizeSutureSides(result.Sides, cut); // may insert nodes on the shorter side
+    AlignSutureSides(result.Sides, cut); // may insert nodes on either side
     result.NoPairReason.clear();
   }
   progress(0.7);

@@ -328,4 +328,153 @@ void EqualizeSutureSides(SutureSides& sides, SurfaceCut& cut)
   equalized.push_back(shorter.back());
   shorter.swap(equalized);
 }
+
+void AlignSutureSides(SutureSides& sides, SurfaceCut& cut)
+{
+  const std::vector<int> a = sides.Side1;
+  const std::vector<int> b = sides.Side2;
+  const std::size_t n = a.size();
+  const std::size_t m = b.size();
+  if (n < 2 || m < 2)
+  {
+    return;
+  }
+  const std::vector<double> fa = ArcLengths(a, cut.Nodes);
+  const std::vector<double> fb = ArcLengths(b, cut.Nodes);
+  const double gap = 0.25 * (1.0 / static_cast<double>(n - 1) + 1.0 / static_cast<double>(m - 1));
+  // cost[i][j]: the best alignment of a[0..i] and b[0..j] with a[i] paired to b[j]; a move
+  // leaves a node of one side unpaired (gap) or pairs the next two (their difference).
+  enum Move : unsigned char
+  {
+    Pair,
+    SkipA,
+    SkipB
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(n, std::vector<double>(m, inf));
+  std::vector<std::vector<Move>> move(n, std::vector<Move>(m, Pair));
+  cost[0][0] = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      if (i == 0 && j == 0)
+      {
+        continue;
+      }
+      double best = inf;
+      Move chosen = Pair;
+      if (i > 0 && j > 0 && cost[i - 1][j - 1] + std::fabs(fa[i] - fb[j]) < best)
+      {
+        best = cost[i - 1][j - 1] + std::fabs(fa[i] - fb[j]);
+        chosen = Pair;
+      }
+      // The ends are paired with each other, never left unpaired.
+      if (i > 0 && i + 1 < n && cost[i - 1][j] + gap < best)
+      {
+        best = cost[i - 1][j] + gap;
+        chosen = SkipA;
+      }
+      if (j > 0 && j + 1 < m && cost[i][j - 1] + gap < best)
+      {
+        best = cost[i][j - 1] + gap;
+        chosen = SkipB;
+      }
+      cost[i][j] = best;
+      move[i][j] = chosen;
+    }
+  }
+  // The moves from the free edge on.
+  std::vector<Move> path;
+  for (std::size_t i = n - 1, j = m - 1; i > 0 || j > 0;)
+  {
+    const Move step = move[i][j];
+    path.push_back(step);
+    i -= step == SkipB ? 0 : 1;
+    j -= step == SkipA ? 0 : 1;
+  }
+  std::reverse(path.begin(), path.end());
+  // Between two pairs, each unpaired node gets a partner on the other side's edge that spans its
+  // arc length, the nodes of both sides taken in arc-length order.
+  struct Cursor
+  {
+    const std::vector<int>* Ids;
+    const std::vector<double>* F;
+    std::size_t At = 0;    ///< the side's last node passed
+    int Start = -1;        ///< the last node on the edge At → At + 1 (At's, or one inserted)
+    double Consumed = 0.0; ///< its share of that edge
+    void Pass(std::size_t k)
+    {
+      this->At = k;
+      this->Start = (*this->Ids)[k];
+      this->Consumed = 0.0;
+    }
+    /// A new node on the edge At → At + 1 at arc length @p f, after the ones already there.
+    int Insert(SurfaceCut& surface, double f)
+    {
+      const double from = (*this->F)[this->At], to = (*this->F)[this->At + 1];
+      const double lo = this->Consumed + 0.05 * (1.0 - this->Consumed);
+      const double hi = this->Consumed + 0.95 * (1.0 - this->Consumed);
+      const double t = std::min(std::max(to > from ? (f - from) / (to - from) : 0.5, lo), hi);
+      this->Start = InsertOnEdge(surface,
+                                 this->Start,
+                                 (*this->Ids)[this->At + 1],
+                                 (t - this->Consumed) / (1.0 - this->Consumed));
+      this->Consumed = t;
+      return this->Start;
+    }
+  };
+  Cursor onA{ &a, &fa }, onB{ &b, &fb };
+  onA.Pass(0);
+  onB.Pass(0);
+  std::vector<int> side1 = { a[0] };
+  std::vector<int> side2 = { b[0] };
+  std::size_t i = 0, j = 0;
+  std::vector<std::pair<double, int>> run; // (arc length, +k: a[k] unpaired, -k: b[k] unpaired)
+  for (const Move step : path)
+  {
+    if (step == SkipA)
+    {
+      ++i;
+      run.emplace_back(fa[i], static_cast<int>(i));
+      continue;
+    }
+    if (step == SkipB)
+    {
+      ++j;
+      run.emplace_back(fb[j], -static_cast<int>(j));
+      continue;
+    }
+    std::stable_sort(run.begin(),
+                     run.end(),
+                     [](const std::pair<double, int>& x, const std::pair<double, int>& y)
+                     { return x.first < y.first; });
+    for (const std::pair<double, int>& node : run)
+    {
+      if (node.second > 0)
+      {
+        const auto k = static_cast<std::size_t>(node.second);
+        side2.push_back(onB.Insert(cut, node.first));
+        side1.push_back(a[k]);
+        onA.Pass(k);
+      }
+      else
+      {
+        const auto k = static_cast<std::size_t>(-node.second);
+        side1.push_back(onA.Insert(cut, node.first));
+        side2.push_back(b[k]);
+        onB.Pass(k);
+      }
+    }
+    run.clear();
+    ++i;
+    ++j;
+    side1.push_back(a[i]);
+    side2.push_back(b[j]);
+    onA.Pass(i);
+    onB.Pass(j);
+  }
+  sides.Side1.swap(side1);
+  sides.Side2.swap(side2);
+}
 }

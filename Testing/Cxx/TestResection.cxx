@@ -405,9 +405,76 @@ void TestAnalyticValve()
 }
 }
 
+/// Two sides of a cut from the free edge (z = 0) to z = 6, each with 7 nodes, but side 2 runs a
+/// node ahead from z = 0.4 to 4: paired in order, four pairs join nodes a whole millimetre
+/// apart; aligned, side 1 gets a node at z = 0.4 and side 2 one at z = 5, and every one of the 8
+/// pairs joins two nodes at the same height.
+void TestAlignedSides()
+{
+  const std::vector<double> z1 = { 0, 1, 2, 3, 4, 5, 6 };
+  const std::vector<double> z2 = { 0, 0.4, 1, 2, 3, 4, 6 };
+  mitral::SurfaceCut cut;
+  mitral::SutureSides sides;
+  for (int side = 0; side < 2; ++side)
+  {
+    const std::vector<double>& z = side == 0 ? z1 : z2;
+    const double x = side == 0 ? 0.0 : 2.0;
+    const double outside = side == 0 ? -1.0 : 3.0;
+    std::vector<int>& ids = side == 0 ? sides.Side1 : sides.Side2;
+    const int first = static_cast<int>(cut.Nodes.size());
+    for (const double h : z)
+    {
+      ids.push_back(static_cast<int>(cut.Nodes.size()));
+      cut.Nodes.emplace_back(x, 0.0, -h);
+      cut.Nodes.emplace_back(outside, 0.0, -h);
+    }
+    for (int k = 0; k + 1 < static_cast<int>(z.size()); ++k)
+    {
+      const int a = first + 2 * k, b = a + 2;
+      cut.Kept.push_back({ k, true, { a, b, a + 1 } });
+      cut.Kept.push_back({ k, true, { b, b + 1, a + 1 } });
+    }
+  }
+  cut.InputNodeCount = static_cast<int>(cut.Nodes.size());
+  cut.OnPlane.assign(cut.Nodes.size(), 1u);
+  mitral::SurfaceCut inOrder = cut;
+  mitral::SutureSides same = sides;
+  mitral::EqualizeSutureSides(same, inOrder); // equal counts: paired in order
+  double worstInOrder = 0.0;
+  for (std::size_t k = 0; k < same.Side1.size(); ++k)
+  {
+    worstInOrder = std::max(worstInOrder,
+                            std::fabs(inOrder.Nodes[same.Side1[k]].z() - inOrder.Nodes[same.Side2[k]].z()));
+  }
+  mitral::AlignSutureSides(sides, cut);
+  CHECK(sides.Side1.size() == 8 && sides.Side2.size() == 8);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < sides.Side1.size() && k < sides.Side2.size(); ++k)
+  {
+    worst = std::max(worst,
+                     std::fabs(cut.Nodes[sides.Side1[k]].z() - cut.Nodes[sides.Side2[k]].z()));
+  }
+  std::cout << "aligned sides: " << sides.Side1.size() << " pairs, worst height difference "
+            << worst << " mm (in order: " << same.Side1.size() << " pairs, " << worstInOrder
+            << " mm)\n";
+  CHECK(worst < 1e-12);
+  CHECK_NEAR(worstInOrder, 1.0, 1e-12);
+  // The two new nodes, each on its own side's edge, split the faces there.
+  CHECK(cut.Nodes.size() == 30 && cut.NewNodes.size() == 2 && cut.Kept.size() == 26);
+  CHECK_NEAR(cut.Nodes[sides.Side1[1]].z(), -0.4, 1e-12);
+  CHECK_NEAR(cut.Nodes[sides.Side2[6]].z(), -5.0, 1e-12);
+  // Sides that already correspond keep their pairs, in order, and get no node.
+  mitral::SutureSides plain;
+  plain.Side1 = { 0, 2, 4, 6, 8, 10, 12 };
+  plain.Side2 = plain.Side1;
+  mitral::AlignSutureSides(plain, cut);
+  CHECK(plain.Side1.size() == 7 && cut.Nodes.size() == 30);
+}
+
 int main()
 {
   TestWedge();
+  TestAlignedSides();
   TestStrip();
   TestRigidMotion();
   TestOutcomes();
