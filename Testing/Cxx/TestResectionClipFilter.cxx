@@ -483,6 +483,37 @@ void TestSampleValve(const std::string& name)
   }
 }
 
+/// The largest ratio, over the kept elements' edges along a cut side, of the edge's length with
+/// SutureDisplacement applied to its length before.
+double SutureStretch(vtkUnstructuredGrid* out)
+{
+  vtkPointData* pd = out->GetPointData();
+  vtkDataArray* suture = pd->GetArray("SutureDisplacement");
+  vtkDataArray* sides[2] = { pd->GetArray("NSET_CUT_EDGE_1"), pd->GetArray("NSET_CUT_EDGE_2") };
+  double worst = 0.0;
+  for (vtkIdType c = 0; suture && sides[0] && sides[1] && c < out->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = out->GetCell(c);
+    const vtkIdType n = cell->GetNumberOfPoints();
+    for (vtkIdType k = 0; n >= 3 && k < n; ++k)
+    {
+      const vtkIdType a = cell->GetPointId(k), b = cell->GetPointId((k + 1) % n);
+      bool along = false;
+      for (vtkDataArray* side : sides)
+      {
+        along = along || (side->GetComponent(a, 0) == 1 && side->GetComponent(b, 0) == 1);
+      }
+      const Eigen::Vector3d x(out->GetPoint(a)), y(out->GetPoint(b));
+      if (along && (y - x).norm() > 0.0)
+      {
+        const Eigen::Vector3d u(suture->GetTuple3(a)), v(suture->GetTuple3(b));
+        worst = std::max(worst, ((y + v) - (x + u)).norm() / (y - x).norm());
+      }
+    }
+  }
+  return worst;
+}
+
 /// The removed elements of @p clip that lie on the anterior leaflet (@p anterior) or on the
 /// posterior one.
 long RemovedOn(vtkResectionClip* clip, bool anterior)
@@ -506,6 +537,7 @@ void TestFamilyPresets(const std::string& directory)
   const std::vector<mitraltest::FamilyValve> family = mitraltest::ReadFamily(directory);
   CHECK(family.size() >= 20);
   int plicated = 0, closed = 0;
+  std::vector<double> stretches;
   for (const mitraltest::FamilyValve& valve : family)
   {
     vtkNew<vtkPointCloudToLeaflet> leaflet;
@@ -534,6 +566,10 @@ void TestFamilyPresets(const std::string& directory)
       }
       if (strip && out->GetNumberOfCells() > 0)
       {
+        stretches.push_back(SutureStretch(out));
+        std::cout << valve.Name << ": the suture stretches a cut edge by " << stretches.back()
+                  << " at most\n";
+        CHECK(stretches.back() > 1.0 && stretches.back() < 2.0);
         CheckPlication(valve.Name, out);
         ++plicated;
         closed += valve.Closed;
@@ -542,6 +578,12 @@ void TestFamilyPresets(const std::string& directory)
   }
   CHECK(plicated == static_cast<int>(family.size()));
   CHECK(closed >= 1);
+  // Aligned by arc length, the sides' pairs stretch the cut edges by less than half on most
+  // members.
+  std::sort(stretches.begin(), stretches.end());
+  const double median = stretches.empty() ? 0.0 : stretches[stretches.size() / 2];
+  std::cout << "suture stretch: median " << median << " over " << stretches.size() << " valves\n";
+  CHECK(median < 1.5);
 }
 
 /// The same plication on a rigidly moved P2 sample: the shares turn with the valve, and every
