@@ -341,7 +341,10 @@ void AlignSutureSides(SutureSides& sides, SurfaceCut& cut)
   }
   const std::vector<double> fa = ArcLengths(a, cut.Nodes);
   const std::vector<double> fb = ArcLengths(b, cut.Nodes);
-  const double gap = 0.25 * (1.0 / static_cast<double>(n - 1) + 1.0 / static_cast<double>(m - 1));
+  // A fifth of the mean spacing: a pair whose arc lengths differ by 0.4 of it or more is cheaper
+  // split into two nodes with new partners (on the valve family, half the spacing left pairs
+  // half a node apart and the sutured edge beside them stretched by 1.3).
+  const double gap = 0.1 * (1.0 / static_cast<double>(n - 1) + 1.0 / static_cast<double>(m - 1));
   // cost[i][j]: the best alignment of a[0..i] and b[0..j] with a[i] paired to b[j]; a move
   // leaves a node of one side unpaired (gap) or pairs the next two (their difference).
   enum Move : unsigned char

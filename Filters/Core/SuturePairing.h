@@ -58,12 +58,13 @@ void EqualizeSutureSides(SutureSides& sides, SurfaceCut& cut);
 /// other has a node that nothing near it matches, so that Side1[i] is sutured to Side2[i].
 /// The sides are aligned as two sequences of normalised arc lengths (0 at the free edge, 1 at the
 /// other end), ends paired: a pair costs the difference of its two arc lengths, a node left
-/// unpaired (to get a new partner at its arc length on the other side) half the sides' mean
-/// spacing. Sides whose nodes already correspond pair as they are, in order; where one side runs
-/// a node ahead of the other over a stretch (equal counts, the cut planes crossing the mesh rows
-/// at different places), pairing in order would pull every node of the stretch onto the other
-/// side's next one: on the valve family's P2 resections that stretched the sutured cut edges by
-/// up to 2.2 times.
+/// unpaired (to get a new partner at its arc length on the other side) a fifth of the sides'
+/// mean spacing, so two nodes stay paired while their arc lengths differ by less than 0.4 of it.
+/// Sides whose nodes already correspond pair as they are, in order; where one side runs a node
+/// ahead of the other over a stretch (equal counts, the cut planes crossing the mesh rows at
+/// different places), pairing in order would pull every node of the stretch onto the other side's
+/// next one: on the valve family's P2 resections that stretched the sutured cut edges by up to 2.2
+/// times.
 void AlignSutureSides(SutureSides& sides, SurfaceCut& cut);
 
 /// Length of an open polyline of node ids.
