@@ -13,7 +13,10 @@
         arc. The point vector AnnulusDisplacement (mm) is that motion (zero on the other nodes),
         the prescribed motion that Valve Closure and the deck writers apply. After a resection
         the ring is placed on the annulus as the suture and annular plication leave it, and
-        AnnulusDisplacement is each annulus node's whole motion, theirs included. The field data give
+        AnnulusDisplacement is each annulus node's whole motion, theirs included. The suture line
+        follows the ring: each side of the cut moves beyond the suture by a share of the ring's
+        motion at its upper end that falls to zero at the free edge; those nodes form
+        NSET_ANNULUS_SUTURE_LINE and carry their whole motion in AnnulusDisplacement. The field data give
         RingSize and the annulus after the ring (AnnulusPerimeterAfterRing,
         AnteroposteriorDiameterAfterRing, CommissuralDiameterAfterRing). The second output is the
         ring as a tube.
