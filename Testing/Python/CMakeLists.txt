@@ -94,10 +94,13 @@ mitral_python_test(pvpython.ChordaeStateRoundTrip
   COMMAND sh -c "rm -rf '${state_dir}' && mkdir -p '${state_dir}' && '${PVPYTHON}' '${here}/TestChordaeStateRoundTrip.py' save '${state_dir}' && '${PVPYTHON}' '${here}/TestChordaeStateRoundTrip.py' load '${state_dir}'"
   ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}")
 
-# Main-job demo under pvbatch (rendering needs X, hence xvfb-run), then a check of its files.
+# Main-job demo under pvbatch (rendering needs X, hence xvfb-run), then a check of its files;
+# run_demo.sh makes the run once more when it has lost its display.
 set(demo_out "${CMAKE_CURRENT_BINARY_DIR}/demo")
 mitral_python_test(pvbatch.Demo
-  COMMAND sh -c "rm -rf '${demo_out}' && ${XVFB_RUN} -a -n $(($$ % 500 + 100)) -s '-screen 0 1280x1024x24' '${PVBATCH}' '${PROJECT_SOURCE_DIR}/scripts/demo.py' --case '${PROJECT_SOURCE_DIR}/Data/p2_prolapse.csv' --out '${demo_out}' && '${PVPYTHON}' '${here}/TestPvbatchDemo.py' '${demo_out}'"
+  COMMAND sh "${here}/run_demo.sh" "${XVFB_RUN}" "${PVBATCH}" "${PVPYTHON}"
+          "${PROJECT_SOURCE_DIR}/scripts/demo.py" "${PROJECT_SOURCE_DIR}/Data/p2_prolapse.csv"
+          "${demo_out}" "${here}/TestPvbatchDemo.py"
   ENV "PV_PLUGIN_PATH=${MITRALKIT_PLUGIN_DIR}"
   TIMEOUT 480)
 set_tests_properties(pvbatch.Demo PROPERTIES RESOURCE_LOCK xserver)
