@@ -380,18 +380,18 @@ bool MakeSegmentResectionRegion(const ResectionInput& mesh,
   // there nearest the segment's annulus. The other leaflet, even where it lies on the segment's
   // side of the axis, and the own leaflet's tissue across the orifice stay.
   const std::vector<HalfSpace> shapeOnly(region.begin() + 1, region.end());
-  const auto included = [&](int e)
+  std::vector<char> included(shells, 0);
+  for (std::size_t e = 0; e < shells; ++e)
   {
-    const auto face = static_cast<std::size_t>(e);
-    if (IsMember(mesh.AnteriorShells, face) != IsAnterior(segment))
-    {
-      return false;
-    }
-    const std::vector<int> corners(mesh.ShellConnectivity.begin() + mesh.ShellOffsets[face],
-                                   mesh.ShellConnectivity.begin() + mesh.ShellOffsets[face + 1]);
-    return OverlapsRegion(corners, mesh.Nodes, shapeOnly);
-  };
-  const ShellTopology inside(mesh.ShellOffsets, mesh.ShellConnectivity, included);
+    const std::vector<int> corners(mesh.ShellConnectivity.begin() + mesh.ShellOffsets[e],
+                                   mesh.ShellConnectivity.begin() + mesh.ShellOffsets[e + 1]);
+    included[e] = IsMember(mesh.AnteriorShells, e) == IsAnterior(segment) &&
+                  OverlapsRegion(corners, mesh.Nodes, shapeOnly);
+  }
+  const ShellTopology inside(mesh.ShellOffsets,
+                             mesh.ShellConnectivity,
+                             [&included](int e)
+                             { return included[static_cast<std::size_t>(e)] != 0; });
   const std::vector<int> piece = inside.Pieces(mesh.Nodes.size());
   const Point3 rim = LoopPointAtAngle(landmarks.Frame, annulus, placed.MiddleDegrees);
   int seed = -1;
@@ -409,8 +409,7 @@ bool MakeSegmentResectionRegion(const ResectionInput& mesh,
   for (std::size_t e = 0; seed >= 0 && e < shells; ++e)
   {
     const auto first = static_cast<std::size_t>(mesh.ShellConnectivity[mesh.ShellOffsets[e]]);
-    removable[e] =
-      included(static_cast<int>(e)) && piece[first] == piece[static_cast<std::size_t>(seed)];
+    removable[e] = included[e] && piece[first] == piece[static_cast<std::size_t>(seed)];
   }
   region = shapeOnly;
   return true;

@@ -42,12 +42,13 @@ std::vector<std::pair<int, Point3>> SutureLineShares(const SutureLineInput& line
     {
       continue;
     }
-    if (Nearest(line.Nodes, line.AnnulusNodes, at(side.back())).second <
-        Nearest(line.Nodes, line.AnnulusNodes, at(side.front())).second)
+    auto upper = Nearest(line.Nodes, line.AnnulusNodes, at(side.front()));
+    const auto back = Nearest(line.Nodes, line.AnnulusNodes, at(side.back()));
+    if (back.second < upper.second)
     {
       std::reverse(side.begin(), side.end());
+      upper = back;
     }
-    const auto upper = Nearest(line.Nodes, line.AnnulusNodes, at(side.front()));
     const double toFreeEdge = Nearest(line.Nodes, line.FreeEdgeNodes, at(side.front())).second;
     const double w0 =
       upper.second + toFreeEdge > 0.0 ? toFreeEdge / (upper.second + toFreeEdge) : 0.0;
