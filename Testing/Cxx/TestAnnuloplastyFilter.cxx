@@ -442,6 +442,16 @@ int main(int argc, char* argv[])
                                    vtkAnnuloplasty::SADDLE));
     }
     CheckRigidMotion(member.Name, cloud, member.Columns);
+    // After the P2 preset's resection, the suture line follows the automatic ring (closed and
+    // asymmetric members included).
+    auto resected = Leaflet(cloud, member.Columns, true);
+    CHECK(resected->GetPointData()->GetArray("SutureDisplacement") != nullptr);
+    worst = std::max(worst,
+                     CheckRinged(member.Name + " (P2 resected)",
+                                 resected,
+                                 Ring(resected, vtkAnnuloplasty::COMPLETE, vtkAnnuloplasty::SADDLE, 0.0),
+                                 vtkAnnuloplasty::COMPLETE,
+                                 vtkAnnuloplasty::SADDLE));
   }
   CHECK(members == static_cast<int>(family.size()));
   std::cout << members << " family members; worst distance of a covered node from the ring "
