@@ -188,6 +188,19 @@ void vtkAbaqusWriter::SetCalculixLeafletLaw(int law)
   this->Modified();
 }
 
+void vtkAbaqusWriter::SetCalculixChordae(int chordae)
+{
+  if (chordae != 0 && chordae != 1)
+  {
+    vtkErrorMacro(<< "CalculixChordae " << chordae
+                  << " is not one of 0 (Beams) and 1 (Cables); it stays "
+                  << (this->Options->CalculixChordaeCables ? 1 : 0) << ".");
+    return;
+  }
+  this->Options->CalculixChordaeCables = chordae == 1;
+  this->Modified();
+}
+
 vtkTypeBool vtkAbaqusWriter::ProcessRequest(vtkInformation* request,
                                             vtkInformationVector** inputVector,
                                             vtkInformationVector* outputVector)
@@ -291,4 +304,5 @@ void vtkAbaqusWriter::PrintSelf(ostream& os, vtkIndent indent)
      << (o.CalculixLaw == mitral::CalculixLeafletLaw::NeoHooke ? "NeoHooke" : "Yeoh") << "\n";
   os << indent << "CalculixPressureFraction: " << o.CalculixPressureFraction << "\n";
   os << indent << "CalculixLeafletSpring: " << o.CalculixLeafletSpring << " N/mm\n";
+  os << indent << "CalculixChordae: " << (o.CalculixChordaeCables ? "Cables" : "Beams") << "\n";
 }

@@ -99,10 +99,12 @@ public:
   ///@{
   /// CalculiX substitutes: leaflet law (0 neo-Hooke, 1 Yeoh; another value is reported and
   /// ignored), the fraction of the peak pressure the static step reaches, and the grounded
-  /// leaflet spring (N/mm).
+  /// leaflet spring (N/mm); the chordae (0 B31 beams, 1 tension-only SPRINGA cables, as
+  /// ValveClosure models them; another value is reported and ignored).
   void SetCalculixLeafletLaw(int law);
   void SetCalculixPressureFraction(double value);
   void SetCalculixLeafletSpring(double value);
+  void SetCalculixChordae(int chordae);
   ///@}
 
   /// The options the next write uses.

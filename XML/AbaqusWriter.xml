@@ -161,6 +161,19 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>CalculiX dialect: grounded spring stiffness (N/mm) on each free leaflet node, a static stand-in for the damping. Assumption; 0 removes the springs.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CalculixChordae" command="SetCalculixChordae" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Beams"/>
+          <Entry value="1" text="Cables"/>
+        </EnumerationDomain>
+        <Documentation>
+          CalculiX dialect: how the native chordae are written. Beams: B31 beams of a square
+          section of the chordae's area, stiff in bending as well. Cables: each chain of chordae
+          elements between two junctions (papillary tip, branch node, leaflet node) becomes one
+          tension-only SPRINGA of stiffness E A / L once taut, the model ValveClosure solves;
+          the chains' interior nodes are held. Neochordae are cables either way.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>

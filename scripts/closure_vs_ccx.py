@@ -6,15 +6,17 @@ pressure.
 
     PYTHONPATH=build/lib/python /usr/bin/python3 scripts/closure_vs_ccx.py --out OUT
         [--cases normal_valve,p2_prolapse,dilated_annulus] [--fractions 0.25,1.0]
-        [--threads 2] [--timeout 600] [--max-rms MM]
+        [--chordae cables|beams] [--threads 2] [--timeout 600] [--max-rms MM]
 
 Each valve is PointCloudToLeaflet and ChordaeGenerator at their defaults (papillary tips from
 the sample's sidecar), built as the repair plan builds it (plan_repair.build_valve). Its
 CalculiX deck (AbaqusWriter, Dialect CalculiX, the pressure step ramped to the given fraction
-of 120 mmHg, everything else at its default: Yeoh leaflets, B31 chordae, the weak grounded
-springs, no contact) is solved by `ccx -i` in OUT/CASE_FRACTION.
+of 120 mmHg, its chordae as --chordae says, everything else at its default: Yeoh leaflets, the
+weak grounded springs, no contact) is solved by `ccx -i` in OUT/CASE_FRACTION.
 ValveClosure closes the same valve with MaterialLaw Yeoh (the deck's constants),
-ChordaeRestLength Traced (the deck's chordae lengths) and the same peak pressure. The row
+ChordaeRestLength Traced (the deck's chordae lengths) and the same peak pressure. With
+`--chordae cables` (the default) the deck's chordae are ValveClosure's own tension-only cables
+(AbaqusWriter CalculixChordae Cables); `beams` writes the deck's default B31 beams. The row
 compares the two deformed leaflets node by node (both keep the mesh's node order: ccx's node
 n is point n - 1): the root mean square and the largest distance, the mean displacement of each,
 and ValveMetrics' closure rows on the ccx result (the valve's points moved by ccx's
@@ -42,7 +44,7 @@ PEAK = 120.0  # mmHg, the decks' and ValveClosure's default peak systolic pressu
 RESOLUTION = (120, 15)  # PointCloudToLeaflet's default mesh
 
 
-def solve_ccx(filters, valve, folder, fraction, threads, timeout):
+def solve_ccx(filters, valve, folder, fraction, threads, timeout, cables=True):
     """(ccx's node positions, or None, its status text, seconds)."""
     os.makedirs(folder, exist_ok=True)
     messages = cohort.Messages()
@@ -51,6 +53,7 @@ def solve_ccx(filters, valve, folder, fraction, threads, timeout):
     writer.SetFileName(os.path.join(folder, "job.inp"))
     writer.SetDialect(1)
     writer.SetCalculixPressureFraction(fraction)
+    writer.SetCalculixChordae(1 if cables else 0)
     writer.Write()
     messages.check("AbaqusWriter")
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
@@ -131,6 +134,9 @@ def main():
     parser.add_argument("--out", required=True)
     parser.add_argument("--cases", default="normal_valve,p2_prolapse,dilated_annulus")
     parser.add_argument("--fractions", default="0.25,1.0")
+    parser.add_argument("--chordae", choices=("cables", "beams"), default="cables",
+                        help="the deck's chordae: tension-only cables (ValveClosure's model) "
+                        "or B31 beams")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--timeout", type=int, default=600)
     parser.add_argument("--max-rms", type=float, default=math.inf,
@@ -150,7 +156,7 @@ def main():
             pressure = PEAK * fraction
             folder = os.path.join(args.out, "%s_%g" % (case, fraction))
             positions, status, seconds = solve_ccx(filters, valve, folder, fraction, args.threads,
-                                                   args.timeout)
+                                                   args.timeout, args.chordae == "cables")
             closed, rows = close(filters, valve, pressure)
             cells = ["%s" % case, "%.0f" % pressure, status, "%.0f" % seconds]
             if positions is None or rows.get("Converged", 0.0) != 1.0:

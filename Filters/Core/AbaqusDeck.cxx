@@ -107,8 +107,8 @@ bool WriteDeck(const FEModel& model,
   }
   const deck::DeckPlan plan = deck::PlanDeck(model);
   const bool abaqus = options.Dialect == DeckDialect::Abaqus;
-  const deck::ElementTypes types = abaqus ? deck::ElementTypes{ "S3R", "S4R", "T3D2" }
-                                          : deck::ElementTypes{ "S3", "S4", "B31", true };
+  const deck::ElementTypes types =
+    abaqus ? deck::ElementTypes{ "S3R", "S4R", "T3D2" } : deck::CalculixElementTypes(options);
   deck::WriteHeading(out, model, plan, options, types);
   deck::WriteNodes(out, model);
   deck::WriteElements(out, model, plan, types);

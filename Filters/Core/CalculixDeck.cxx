@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The CalculiX 2.20 body of the deck: isotropic leaflet substitute, B31 chordae, stabilising
-// springs, supports and static NLGEOM steps (suture, then the systolic pressure ramp).
+// The CalculiX 2.20 body of the deck: isotropic leaflet substitute, B31 (or cable) chordae,
+// stabilising springs, supports and static NLGEOM steps (suture, then the systolic pressure ramp).
 #include "ChordaeCables.h"
 #include "DeckSections.h"
 
@@ -52,9 +52,9 @@ void WriteSectionsAndMaterials(std::ostream& out,
   std::vector<std::string> written;
   for (const Section& section : plan.Sections)
   {
-    if (section.Role == SectionRole::Neochordae)
+    if (WrittenAsCables(section, CalculixElementTypes(o)))
     {
-      continue; // cables, WriteNeochordCables
+      continue; // WriteCables
     }
     const bool leaflet = IsLeafletRole(section.Role);
     if (std::find(written.begin(), written.end(), section.Material) == written.end())
@@ -92,6 +92,83 @@ void WriteSectionsAndMaterials(std::ostream& out,
   }
 }
 
+/// The chains written as cables (neochordae; every chord with CalculixChordaeCables), from
+/// closure::BuildChordae with the papillary nodes held.
+struct DeckCables
+{
+  std::vector<const Section*> Sections;
+  closure::ChordaeCables Chordae;
+  std::vector<const closure::Cable*> Written; ///< the cables of those sections
+  std::vector<const Section*> WrittenSection; ///< each one's section
+  /// Junctions of written cables on no other element and not held: the branch nodes.
+  std::vector<int> BranchNodes;
+};
+
+DeckCables PlanCables(const FEModel& model, const DeckPlan& plan, const DeckOptions& o)
+{
+  DeckCables cables;
+  const ElementTypes types = CalculixElementTypes(o);
+  for (const Section& section : plan.Sections)
+  {
+    if (WrittenAsCables(section, types))
+    {
+      cables.Sections.push_back(&section);
+    }
+  }
+  if (cables.Sections.empty())
+  {
+    return cables;
+  }
+  std::vector<char> held(static_cast<std::size_t>(model.GetNumberOfNodes()), 0);
+  for (const std::string& name : plan.PapillarySets)
+  {
+    for (int n : *FEModel::FindSet(model.NodeSets, name))
+    {
+      held[static_cast<std::size_t>(n)] = 1;
+    }
+  }
+  std::vector<std::string> warnings; // about the chordae, not this deck's business
+  cables.Chordae = closure::BuildChordae(model, o, held, false, warnings);
+  // Nodes some element written as an element (a shell, a beam) holds.
+  std::vector<char> onElement(static_cast<std::size_t>(model.GetNumberOfNodes()), 0);
+  const std::vector<int> omitted = OmittedElements(plan, types);
+  for (int e = 0; e < model.GetNumberOfElements(); ++e)
+  {
+    if (!std::binary_search(omitted.begin(), omitted.end(), e))
+    {
+      for (int k = model.Offsets[e]; k < model.Offsets[e + 1]; ++k)
+      {
+        onElement[static_cast<std::size_t>(model.Connectivity[k])] = 1;
+      }
+    }
+  }
+  std::set<int> branches;
+  for (const closure::Cable& cable : cables.Chordae.Cables)
+  {
+    const closure::Chain& chain = cables.Chordae.Chains[static_cast<std::size_t>(cable.Chain)];
+    const auto section = std::find_if(
+      cables.Sections.begin(),
+      cables.Sections.end(),
+      [&chain](const Section* s)
+      { return std::binary_search(s->Elements.begin(), s->Elements.end(), chain.Elements[0]); });
+    if (section == cables.Sections.end())
+    {
+      continue;
+    }
+    cables.Written.push_back(&cable);
+    cables.WrittenSection.push_back(*section);
+    for (int n : cable.Node)
+    {
+      if (!held[static_cast<std::size_t>(n)] && !onElement[static_cast<std::size_t>(n)])
+      {
+        branches.insert(n);
+      }
+    }
+  }
+  cables.BranchNodes.assign(branches.begin(), branches.end());
+  return cables;
+}
+
 /// Nodes of leaflet elements that nothing else holds: not on the annulus, the papillary tips
 /// or a repair (suture, stitch, ring).
 std::vector<int> FreeLeafletNodes(const FEModel& model, const DeckPlan& plan)
@@ -122,13 +199,18 @@ std::vector<int> FreeLeafletNodes(const FEModel& model, const DeckPlan& plan)
   return std::vector<int>(free.begin(), free.end());
 }
 
-/// Writes the stabilising springs; returns the last element id used.
+/// Writes the stabilising springs, on the free leaflet nodes and the cables' branch nodes;
+/// returns the last element id used.
 int WriteSprings(std::ostream& out,
                  const FEModel& model,
                  const DeckPlan& plan,
-                 const DeckOptions& o)
+                 const DeckOptions& o,
+                 const std::vector<int>& branchNodes)
 {
-  const std::vector<int> nodes = FreeLeafletNodes(model, plan);
+  std::vector<int> nodes = FreeLeafletNodes(model, plan);
+  nodes.insert(nodes.end(), branchNodes.begin(), branchNodes.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   if (o.CalculixLeafletSpring <= 0.0 || nodes.empty())
   {
     return model.GetNumberOfElements();
@@ -155,62 +237,60 @@ int WriteSprings(std::ostream& out,
   return id;
 }
 
-/// The neochordae as cables: each chain of NEOCHORDAE elements between two junctions (its tip
-/// and its free-edge node: closure::BuildChordae's chains, the papillary nodes held) becomes one
+/// The cables: each chain of trusses between two junctions (a papillary tip, a branch node, a
+/// leaflet node: closure::BuildChordae's chains, the papillary nodes held) in a section written
+/// as cables (the neochordae; every chord with DeckOptions::CalculixChordaeCables) becomes one
 /// SPRINGA between them, tension-only, slack until the ends are the chain's length L apart and
 /// then of stiffness E A / L. The chain's elements are left out of the deck (WriteElements)
 /// and its interior nodes, which no element then uses, are held. A slack suture laid on its
 /// arc as a chain of beams could only be straightened by ccx in tiny increments (7 % of the
 /// pressure in 4 minutes on the normal valve's P2 neochordae; as cables, all of it). Ids follow
 /// @p lastId. Returns the interior nodes (0-based) to hold.
-std::vector<int> WriteNeochordCables(std::ostream& out,
-                                     const FEModel& model,
-                                     const DeckPlan& plan,
-                                     const DeckOptions& o,
-                                     int lastId)
+std::vector<int> WriteCables(std::ostream& out,
+                             const FEModel& model,
+                             const DeckCables& cables,
+                             const DeckOptions& o,
+                             int lastId)
 {
-  const auto section =
-    std::find_if(plan.Sections.begin(),
-                 plan.Sections.end(),
-                 [](const Section& s) { return s.Role == SectionRole::Neochordae; });
-  if (section == plan.Sections.end())
-  {
-    return {};
-  }
-  std::vector<char> held(static_cast<std::size_t>(model.GetNumberOfNodes()), 0);
-  for (const std::string& name : plan.PapillarySets)
-  {
-    for (int n : *FEModel::FindSet(model.NodeSets, name))
-    {
-      held[static_cast<std::size_t>(n)] = 1;
-    }
-  }
-  std::vector<std::string> warnings; // about the native chordae, not this deck's business
-  const closure::ChordaeCables chordae = closure::BuildChordae(model, o, held, false, warnings);
   std::vector<int> interior;
   std::vector<std::string> laws;
-  for (const closure::Cable& cable : chordae.Cables)
+  for (std::size_t k = 0; k < cables.Written.size(); ++k)
   {
-    const closure::Chain& chain = chordae.Chains[static_cast<std::size_t>(cable.Chain)];
-    if (!std::binary_search(section->Elements.begin(), section->Elements.end(), chain.Elements[0]))
-    {
-      continue;
-    }
+    const closure::Cable& cable = *cables.Written[k];
+    const closure::Chain& chain = cables.Chordae.Chains[static_cast<std::size_t>(cable.Chain)];
     interior.insert(interior.end(), chain.Interior.begin(), chain.Interior.end());
     const double distance = (model.Nodes[cable.Node[1]] - model.Nodes[cable.Node[0]]).norm();
     const double slack = cable.Length - distance;
     const int id = ++lastId;
-    out << "*ELEMENT, TYPE=SPRINGA, ELSET=NEOCHORD_CABLE_" << id << "\n"
+    const std::string set =
+      std::string(cables.WrittenSection[k]->Role == SectionRole::Neochordae ? "NEOCHORD"
+                                                                            : "CHORD") +
+      "_CABLE_" + std::to_string(id);
+    out << "*ELEMENT, TYPE=SPRINGA, ELSET=" << set << "\n"
         << id << ", " << cable.Node[0] + 1 << ", " << cable.Node[1] + 1 << "\n";
-    laws.push_back("*SPRING, ELSET=NEOCHORD_CABLE_" + std::to_string(id) + ", NONLINEAR\n" +
+    laws.push_back("*SPRING, ELSET=" + set + ", NONLINEAR\n" +
                    Numbers({ 0.0, std::min(slack, 0.0) - cable.Length }) + "\n" +
                    Numbers({ 0.0, slack }) + "\n" +
                    Numbers({ cable.Stiffness, slack + cable.Length }) + "\n");
   }
-  const ChordaeMaterial suture = ChordaeFor(o, SectionRole::Neochordae, model);
-  out << "** Neochordae: force against the change of the ends' distance, zero while the suture is\n"
-      << "** slack (by its length L less that distance), then E A / L (E = "
-      << Number(suture.YoungsModulus) << " MPa, A = " << Number(suture.Area) << " mm2).\n";
+  if (cables.Written.empty())
+  {
+    return interior;
+  }
+  out << "** Cables: force against the change of the ends' distance, zero while the cable is\n"
+      << "** slack (by its length L less that distance), then E A / L:\n";
+  for (const Section* section : cables.Sections)
+  {
+    const ChordaeMaterial material = ChordaeFor(o, section->Role, model);
+    out << "** " << section->SetName << ": E = " << Number(material.YoungsModulus)
+        << " MPa, A = " << Number(material.Area) << " mm2.\n";
+  }
+  if (!cables.BranchNodes.empty())
+  {
+    out << "** The " << cables.BranchNodes.size()
+        << " branch nodes, where only cables meet, have the stabilising springs too:\n"
+        << "** their cables lie nearly in one plane, and slack ones hold nothing.\n";
+  }
   for (const std::string& law : laws)
   {
     out << law;
@@ -279,15 +359,16 @@ void WriteCalculixBody(std::ostream& out,
   out << "** CalculiX 2.20 has no Fung law, no anisotropic hyperelasticity and no general\n"
       << "** contact: isotropic leaflets, no contact, static NLGEOM steps.\n";
   WriteSectionsAndMaterials(out, model, plan, o);
-  const std::vector<int> sutureInterior =
-    WriteNeochordCables(out, model, plan, o, WriteSprings(out, model, plan, o));
+  const DeckCables cables = PlanCables(model, plan, o);
+  const std::vector<int> cableInterior =
+    WriteCables(out, model, cables, o, WriteSprings(out, model, plan, o, cables.BranchNodes));
   out << "** Papillary tips are held in rotation too: a free tip joining dozens of chordae\n"
       << "** beams becomes one large rotating knot, which doubles the run time.\n";
   WriteSupports(out, plan, LastFixedDof(o.Fixity), 6);
-  if (!sutureInterior.empty())
+  if (!cableInterior.empty())
   {
-    out << "** The neochordae's interior nodes, on no element of this deck, are held.\n";
-    for (int n : sutureInterior)
+    out << "** The cables' interior nodes, on no element of this deck, are held.\n";
+    for (int n : cableInterior)
     {
       out << n + 1 << ", 1, 6\n";
     }

@@ -174,6 +174,11 @@ struct DeckOptions
   /// model: at 1e-4 the springs carry 2.7 % of the pressure resultant (2.9 % with the
   /// resection); 1e-3 runs about twice as fast but carries 25 %.
   double CalculixLeafletSpring = 1e-4;
+  /// Write every chord, not only the neochordae, as tension-only cables: each chain of
+  /// trusses between two junctions (a leaflet node, a papillary tip, a branch node) one
+  /// nonlinear SPRINGA of stiffness E A / L once taut, ValveClosure's own chordae model. Off
+  /// (default): native chordae are B31 beams, which also carry bending.
+  bool CalculixChordaeCables = false;
 };
 }
 

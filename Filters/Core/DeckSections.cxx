@@ -336,24 +336,29 @@ void WriteNodes(std::ostream& out, const FEModel& model)
   }
 }
 
-namespace
+ElementTypes CalculixElementTypes(const DeckOptions& options)
 {
+  return ElementTypes{ "S3", "S4", "B31", true, options.CalculixChordaeCables };
+}
+
 bool WrittenAsCables(const Section& section, const ElementTypes& types)
 {
-  return types.CableNeochordae && section.Role == SectionRole::Neochordae;
-}
+  return (types.CableNeochordae && section.Role == SectionRole::Neochordae) ||
+         (types.CableChordae && !IsLeafletRole(section.Role));
 }
 
 std::vector<int> OmittedElements(const DeckPlan& plan, const ElementTypes& types)
 {
+  std::vector<int> omitted;
   for (const Section& section : plan.Sections)
   {
     if (WrittenAsCables(section, types))
     {
-      return section.Elements;
+      omitted.insert(omitted.end(), section.Elements.begin(), section.Elements.end());
     }
   }
-  return {};
+  std::sort(omitted.begin(), omitted.end());
+  return omitted;
 }
 
 void WriteElements(std::ostream& out,

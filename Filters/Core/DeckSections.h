@@ -93,7 +93,16 @@ struct ElementTypes
   const char* Chord;
   /// The neochordae are left out of the elements and sets: the body writes each as a cable.
   bool CableNeochordae = false;
+  /// Every truss section (native chordae too) is left out and written as cables.
+  bool CableChordae = false;
 };
+
+/// The CalculiX dialect's types: S3, S4, B31; neochordae as cables, and the native chordae
+/// too with DeckOptions::CalculixChordaeCables.
+ElementTypes CalculixElementTypes(const DeckOptions& options);
+
+/// Whether @p section's elements are left out for @p types, to be written as cables.
+bool WrittenAsCables(const Section& section, const ElementTypes& types);
 
 /// The elements WriteElements and WriteSets leave out for @p types, ascending.
 std::vector<int> OmittedElements(const DeckPlan& plan, const ElementTypes& types);

@@ -432,7 +432,7 @@ void TestRepairSteps()
       // left out of the elements and sets.
       CHECK(text.find("*ELEMENT, TYPE=SPRINGA, ELSET=NEOCHORD_CABLE_") != std::string::npos);
       CHECK(text.find(", NONLINEAR\n0., ") != std::string::npos);
-      CHECK(text.find("(E = 60. MPa") != std::string::npos);
+      CHECK(text.find("SEC_NEOCHORDAE: E = 60. MPa") != std::string::npos);
       CHECK(text.find("ELSET=SEC_NEOCHORDAE, MATERIAL=") == std::string::npos);
       CHECK(text.find("*ELSET, ELSET=NEOCHORDAE\n") == std::string::npos);
     }
@@ -537,6 +537,88 @@ int CountLinesStarting(const std::string& text, const std::string& prefix)
   return count;
 }
 
+/// The number of data lines in the blocks whose keyword line starts with @p keyword.
+int CountDataLines(const std::string& text, const std::string& keyword)
+{
+  int count = 0;
+  bool inside = false;
+  for (const std::string& line : Lines(text))
+  {
+    if (line.rfind("*", 0) == 0)
+    {
+      inside = line.rfind(keyword, 0) == 0;
+    }
+    else if (inside && line.rfind("**", 0) != 0 && !line.empty())
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
+/// CalculixChordaeCables on the valve-like model (24 main chordae, each two chains at its
+/// branch node, and 96 sub chordae, of 6 elements): 144 tension-only SPRINGA cables of E A / L
+/// and no beams; the 4 + 5 interior nodes of each main and sub chord held; the 24 branch nodes
+/// get the stabilising springs beside the 1680 free leaflet nodes. The default deck keeps B31
+/// beams and no cables.
+void TestCableChordae()
+{
+  const FEModel model = mitraltest::ValveLike(false);
+  DeckOptions options;
+  options.Dialect = DeckDialect::CalculiX;
+  const std::string beams = Deck(model, options);
+  CHECK(CountDataLines(beams, "*ELEMENT, TYPE=B31") == 720);
+  CHECK(CountLinesStarting(beams, "*ELEMENT, TYPE=SPRINGA") == 0);
+  CHECK(CountDataLines(beams, "*ELEMENT, TYPE=SPRING1") == 3 * 1680);
+
+  options.CalculixChordaeCables = true;
+  const std::string cables = Deck(model, options);
+  CHECK(cables.find("TYPE=B31") == std::string::npos);
+  CHECK(cables.find("*BEAM SECTION") == std::string::npos);
+  CHECK(cables.find("*ELSET, ELSET=CHORDAE_MAIN\n") == std::string::npos);
+  CHECK(CountLinesStarting(cables, "*ELEMENT, TYPE=SPRINGA, ELSET=CHORD_CABLE_") == 144);
+  CHECK(CountDataLines(cables, "*ELEMENT, TYPE=SPRING1") == 3 * (1680 + 24));
+  CHECK(cables.find("The 24 branch nodes") != std::string::npos);
+  // Each cable's law: slack (0) in compression, E A at one length of elongation; E A is
+  // 40 MPa × 4 mm2 for main and sub chordae alike, L the chain's length.
+  const std::vector<std::string> lines = Lines(cables);
+  int laws = 0;
+  for (std::size_t k = 0; k + 3 < lines.size(); ++k)
+  {
+    if (lines[k].rfind("*SPRING, ELSET=CHORD_CABLE_", 0) != 0)
+    {
+      continue;
+    }
+    ++laws;
+    double f0, e0, f1, e1, f2, e2;
+    CHECK(std::sscanf(lines[k + 1].c_str(), "%lf, %lf", &f0, &e0) == 2);
+    CHECK(std::sscanf(lines[k + 2].c_str(), "%lf, %lf", &f1, &e1) == 2);
+    CHECK(std::sscanf(lines[k + 3].c_str(), "%lf, %lf", &f2, &e2) == 2);
+    CHECK(f0 == 0.0 && f1 == 0.0);
+    CHECK_NEAR(f2, 160.0, 1e-9);
+    CHECK(e0 < 0.0 && std::fabs(e1) < 1e-9 && std::fabs(e2 + e0) < 1e-9);
+  }
+  CHECK(laws == 144);
+  // The chains' interior nodes, on no element now, are held in every degree of freedom.
+  const std::size_t held = cables.find("The cables' interior nodes, on no element of this deck");
+  CHECK(held != std::string::npos);
+  int interior = 0;
+  for (std::size_t k = 0; k < lines.size(); ++k)
+  {
+    if (lines[k].find("The cables' interior nodes") != std::string::npos)
+    {
+      for (std::size_t j = k + 1; j < lines.size() && lines[j][0] != '*'; ++j)
+      {
+        interior += lines[j].find(", 1, 6") != std::string::npos;
+      }
+    }
+  }
+  CHECK(interior == 24 * 4 + 96 * 5);
+  std::printf("cable chordae: 144 SPRINGA cables, %d interior nodes held, 24 branch nodes "
+              "sprung\n",
+              interior);
+}
+
 void TestValveLike(const std::string& outputFolder)
 {
   for (bool resect : { false, true })
@@ -587,6 +669,7 @@ int main(int argc, char* argv[])
   TestBadInput();
   TestRepairSteps();
   TestAtomicWrite();
+  TestCableChordae();
   TestValveLike(outputFolder);
   return mitraltest::Finish("TestAbaqusDeck");
 }

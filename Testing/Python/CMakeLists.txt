@@ -234,7 +234,7 @@ mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
 # regression bound on the gap the README's table measures, not the 0.5 mm target).
 set(versus_dir "${CMAKE_CURRENT_BINARY_DIR}/closure_vs_ccx")
 mitral_python_test(ccx.ClosureVsCcx
-  COMMAND sh -c "rm -rf '${versus_dir}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/closure_vs_ccx.py' --out '${versus_dir}' --cases normal_valve --fractions 0.25 --max-rms 2.0 && echo PASSED"
+  COMMAND sh -c "rm -rf '${versus_dir}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/closure_vs_ccx.py' --out '${versus_dir}' --cases normal_valve --fractions 0.25 --max-rms 1.0 && echo PASSED"
   ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}"
   TIMEOUT 600)
 set_tests_properties(ccx.ClosureVsCcx PROPERTIES LABELS ccx)

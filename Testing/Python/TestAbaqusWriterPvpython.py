@@ -111,7 +111,8 @@ def main():
 
         # PrintSelf names every property the proxy has, with its value.
         writer = AbaqusWriter(Input=repaired, FileName=existing, Dialect="CalculiX",
-                              ShellSectionPoints=7, CalculixLeafletSpring=0.00025)
+                              ShellSectionPoints=7, CalculixLeafletSpring=0.00025,
+                              CalculixChordae="Cables")
         printed = str(mitraltest.deck_writer(writer))
         names = ["FileName"] + exposed_properties()
         check(len(names) > 20, "only %d writer properties found" % len(names))
@@ -120,8 +121,16 @@ def main():
                    if not any(line.startswith((n + ":", n + " (")) for line in lines)]
         check(not missing, "PrintSelf leaves out %s:\n%s" % (missing, printed))
         for text in ("Dialect: CalculiX", "ShellSectionPoints: 7", "CalculixLeafletSpring: 0.00025",
-                     "PeakSystolicPressure: 120 mmHg", "CalculixLeafletLaw: Yeoh"):
+                     "PeakSystolicPressure: 120 mmHg", "CalculixLeafletLaw: Yeoh",
+                     "CalculixChordae: Cables"):
             check(text in printed, "PrintSelf lacks %r:\n%s" % (text, printed))
+        # The cables reach the deck: no beam is left, each chain is one SPRINGA.
+        cabled = os.path.join(folder, "cables.inp")
+        SaveData(cabled, proxy=repaired, Dialect="CalculiX", CalculixChordae="Cables")
+        with open(cabled) as handle:
+            text = handle.read()
+        check("TYPE=B31" not in text and "*ELEMENT, TYPE=SPRINGA, ELSET=CHORD_CABLE_" in text,
+              "CalculixChordae Cables still writes beams")
         Delete(writer)
         print("PrintSelf covers the %d properties of the writer" % len(names))
     finally:
