@@ -137,13 +137,18 @@ void AppendNumber(std::string& out, double value)
     }
     length = static_cast<std::size_t>(r.ptr - text);
   }
-  const bool hasPoint = std::any_of(
-    text, text + length, [](char c) { return c == '.' || c == 'e' || c == 'E' || c == 'n'; });
-  out.append(text, length);
+  // A mantissa always has its point, "1.e-05" rather than "1e-05": ccx 2.20 reads a *SPRING
+  // stiffness of "1e-05" as no data at all.
+  const char* begin = text;
+  const char* end = text + length;
+  const char* mark = std::find_if(begin, end, [](char c) { return c == 'e' || c == 'E'; });
+  const bool hasPoint = std::find(begin, mark, '.') != mark || std::find(begin, end, 'n') != end;
+  out.append(begin, mark);
   if (!hasPoint)
   {
     out += '.';
   }
+  out.append(mark, end);
 }
 
 std::string Number(double value)

@@ -154,7 +154,9 @@ void TestNumbers()
   CHECK(deck::Number(120.0 * 1.33322e-4) == "0.01599864");
   CHECK(deck::Number(1.0 / 3.0) == "0.3333333333333333");
   CHECK(deck::Number(100.0) == "100.");
-  CHECK(deck::Number(1e20) == "1e+20");
+  CHECK(deck::Number(1e20) == "1.e+20");
+  CHECK(deck::Number(1e-5) == "1.e-05"); // ccx reads no *SPRING stiffness of "1e-05"
+  CHECK(deck::Number(-2e-7) == "-2.e-07");
   // Random doubles over 24 decades: at most 20 characters, at least 14 significant digits
   // kept, and exact (shortest round trip) wherever 17 digits fit, e.g. for 0.1 <= |x| < 1000.
   unsigned long long state = 12345;
@@ -232,7 +234,7 @@ void TestSectionPlan()
   const std::string standard = Deck(mitraltest::TinyValve(), implicit);
   CHECK(standard.find("*DYNAMIC, EXPLICIT") == std::string::npos);
   CHECK(standard.find("*STEP, NAME=SUTURE, NLGEOM=YES, INC=1000000\n*DYNAMIC\n0.0001, 0.1, "
-                      "1e-09, 0.005\n") != std::string::npos);
+                      "1.e-09, 0.005\n") != std::string::npos);
   CHECK(standard.find("ANNULUS, 1, 6\nPAPILLARY_1, 1, 3\n") != std::string::npos);
 }
 
