@@ -6,10 +6,13 @@ pressure.
 
     PYTHONPATH=build/lib/python /usr/bin/python3 scripts/closure_vs_ccx.py --out OUT
         [--cases normal_valve,p2_prolapse,dilated_annulus] [--fractions 0.25,1.0]
-        [--chordae cables|beams] [--threads 2] [--timeout 600] [--max-rms MM]
+        [--chordae cables|beams] [--elements triangle|quad] [--threads 2] [--timeout 600]
+        [--max-rms MM]
 
 Each valve is PointCloudToLeaflet and ChordaeGenerator at their defaults (papillary tips from
-the sample's sidecar), built as the repair plan builds it (plan_repair.build_valve). Its
+the sample's sidecar; with `--elements quad` the leaflet is meshed in quads, which ccx expands
+to C3D8I bricks with incompatible modes where triangles become linear C3D6 wedges, stiff in
+bending), built as the repair plan builds it (plan_repair.build_valve). Its
 CalculiX deck (AbaqusWriter, Dialect CalculiX, the pressure step ramped to the given fraction
 of 120 mmHg, its chordae as --chordae says, everything else at its default: Yeoh leaflets, the
 weak grounded springs, no contact) is solved by `ccx -i` in OUT/CASE_FRACTION.
@@ -137,6 +140,8 @@ def main():
     parser.add_argument("--chordae", choices=("cables", "beams"), default="cables",
                         help="the deck's chordae: tension-only cables (ValveClosure's model) "
                         "or B31 beams")
+    parser.add_argument("--elements", choices=("triangle", "quad"), default="triangle",
+                        help="PointCloudToLeaflet's ElementType for the compared mesh")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--timeout", type=int, default=600)
     parser.add_argument("--max-rms", type=float, default=math.inf,
@@ -150,7 +155,7 @@ def main():
     failures = 0
     for case in args.cases.split(","):
         valve = plan_repair.build_valve(filters, os.path.join(ROOT, "Data", case + ".csv"),
-                                        RESOLUTION).valve
+                                        RESOLUTION, 1 if args.elements == "quad" else 0).valve
         nodes = leaflet_nodes(valve)
         for fraction in [float(f) for f in args.fractions.split(",")]:
             pressure = PEAK * fraction

@@ -163,9 +163,10 @@ def input_kind(data):
     return "leaflet"
 
 
-def build_valve(filters, source, resolution):
+def build_valve(filters, source, resolution, element_type=0):
     """The Valve for @p source: a cloud file (CSV with an optional NAME.json sidecar) or a
-    data object (a cloud table or point set, a leaflet, a valve with chordae)."""
+    data object (a cloud table or point set, a leaflet, a valve with chordae); a cloud is
+    meshed with PointCloudToLeaflet's ElementType @p element_type (0 triangles, 1 quads)."""
     messages = cohort.Messages()
     sidecar = {}
     name = "valve"
@@ -185,6 +186,7 @@ def build_valve(filters, source, resolution):
             leaflet.SetCircumferentialPoints(int(sidecar["columns"]))
         leaflet.SetCircumferentialResolution(resolution[0])
         leaflet.SetRadialResolution(resolution[1])
+        leaflet.SetElementType(element_type)
         messages.update(leaflet, "PointCloudToLeaflet")
         source = leaflet.GetOutput()
         if source.GetNumberOfCells() == 0:
