@@ -7,7 +7,7 @@ pressure.
     PYTHONPATH=build/lib/python /usr/bin/python3 scripts/closure_vs_ccx.py --out OUT
         [--cases normal_valve,p2_prolapse,dilated_annulus] [--fractions 0.25,1.0]
         [--chordae cables|beams] [--elements triangle|quad] [--threads 2] [--timeout 600]
-        [--max-rms MM]
+        [--max-rms MM] [--max-orifice-difference FRACTION]
 
 Each valve is PointCloudToLeaflet and ChordaeGenerator at their defaults (papillary tips from
 the sample's sidecar; with `--elements quad` the leaflet is meshed in quads, which ccx expands
@@ -25,7 +25,8 @@ n is point n - 1): the root mean square and the largest distance, the mean displ
 and ValveMetrics' closure rows on the ccx result (the valve's points moved by ccx's
 displacements) beside ValveClosure's own. The table goes to stdout and to OUT/closure_vs_ccx.md;
 the exit status counts the rows where either solver stopped short or, with --max-rms, the RMS
-distance exceeds MM.
+distance exceeds MM, or, with --max-orifice-difference, the two RegurgitantOrificeArea values
+differ by more than FRACTION of ccx's.
 """
 import argparse
 import math
@@ -146,6 +147,9 @@ def main():
     parser.add_argument("--timeout", type=int, default=600)
     parser.add_argument("--max-rms", type=float, default=math.inf,
                         help="count a row whose RMS distance exceeds this (mm) as a failure")
+    parser.add_argument("--max-orifice-difference", type=float, default=math.inf,
+                        help="count a row whose orifice areas differ by more than this fraction "
+                        "of ccx's as a failure")
     args = parser.parse_args()
     from mitralkit import MitralKitFilters as filters
     header = ("| valve | mmHg | ccx | ccx s | RMS distance mm | largest mm | mean displacement: "
@@ -175,7 +179,11 @@ def main():
                 theirs = sum(distance(positions[n], valve.GetPoint(n)) for n in nodes) / len(nodes)
                 measured = metrics_at(filters, valve, positions)
                 rms = math.sqrt(sum(g * g for g in gaps) / len(gaps))
-                failures += 0 if rms <= args.max_rms else 1
+                ours_orifice = rows["RegurgitantOrificeArea"]
+                theirs_orifice = measured["RegurgitantOrificeArea"]
+                orifice_off = abs(ours_orifice - theirs_orifice) > \
+                    args.max_orifice_difference * theirs_orifice
+                failures += 0 if rms <= args.max_rms and not orifice_off else 1
                 cells += ["%.2f" % rms, "%.2f" % max(gaps),
                           "%.2f, %.2f" % (ours, theirs),
                           "%.1f, %.1f" % (rows["RegurgitantOrificeArea"], measured["RegurgitantOrificeArea"]),

@@ -229,17 +229,18 @@ foreach(repair edge_to_edge rupture_p2 neochordae_p2 clefts)
   mitral_requires(ccx.normal_valve_${repair} ccx)
 endforeach()
 mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
-# ValveClosure beside ccx on the normal sample's own deck at 30 mmHg (Yeoh, traced chordae, no
-# contact): both reach the pressure, and the leaflets lie within 2 mm RMS of each other (a
-# regression bound on the gap the README's table measures, not the 0.5 mm target).
+# ValveClosure beside ccx on the normal sample's own deck at 120 mmHg, meshed in quads (Yeoh,
+# traced chordae as cables in both, no contact): both reach the pressure, the leaflets lie within
+# 0.7 mm RMS of each other (measured 0.60: a regression bound, not the 0.5 mm target) and the
+# regurgitant orifices within 10 % (67.3 and 66.3 mm2).
 set(versus_dir "${CMAKE_CURRENT_BINARY_DIR}/closure_vs_ccx")
 mitral_python_test(ccx.ClosureVsCcx
-  COMMAND sh -c "rm -rf '${versus_dir}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/closure_vs_ccx.py' --out '${versus_dir}' --cases normal_valve --fractions 0.25 --max-rms 1.0 && echo PASSED"
+  COMMAND sh -c "rm -rf '${versus_dir}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/closure_vs_ccx.py' --out '${versus_dir}' --cases normal_valve --fractions 1.0 --elements quad --max-rms 0.7 --max-orifice-difference 0.1 && echo PASSED"
   ENV "PYTHONPATH=${MITRALKIT_PYTHON_DIR}"
   TIMEOUT 600)
 set_tests_properties(ccx.ClosureVsCcx PROPERTIES LABELS ccx)
 mitral_requires(ccx.ClosureVsCcx ccx)
-mitral_writes_decks(ccx.ClosureVsCcx "${versus_dir}/normal_valve_0.25/job.inp")
+mitral_writes_decks(ccx.ClosureVsCcx "${versus_dir}/normal_valve_1/job.inp")
 set(reader_dir "${CMAKE_CURRENT_BINARY_DIR}/reader_check")
 mitral_python_test(ccx.ResultsReader
   COMMAND sh -c "rm -rf '${reader_dir}' && '${PVPYTHON}' '${here}/TestCalculixReader.py' '${reader_dir}'"
