@@ -50,9 +50,10 @@ void WriteSectionsAndMaterials(std::ostream& out,
                                const DeckOptions& o)
 {
   std::vector<std::string> written;
+  const ElementTypes types = CalculixElementTypes(o);
   for (const Section& section : plan.Sections)
   {
-    if (WrittenAsCables(section, CalculixElementTypes(o)))
+    if (WrittenAsCables(section, types))
     {
       continue; // WriteCables
     }
@@ -98,8 +99,12 @@ struct DeckCables
 {
   std::vector<const Section*> Sections;
   closure::ChordaeCables Chordae;
-  std::vector<const closure::Cable*> Written; ///< the cables of those sections
-  std::vector<const Section*> WrittenSection; ///< each one's section
+  struct Written
+  {
+    const closure::Cable* Cable;
+    const Section* Owner; ///< the section its chain's elements belong to
+  };
+  std::vector<Written> Cables; ///< the cables of those sections
   /// Junctions of written cables on no other element and not held: the branch nodes.
   std::vector<int> BranchNodes;
 };
@@ -155,8 +160,7 @@ DeckCables PlanCables(const FEModel& model, const DeckPlan& plan, const DeckOpti
     {
       continue;
     }
-    cables.Written.push_back(&cable);
-    cables.WrittenSection.push_back(*section);
+    cables.Cables.push_back({ &cable, *section });
     for (int n : cable.Node)
     {
       if (!held[static_cast<std::size_t>(n)] && !onElement[static_cast<std::size_t>(n)])
@@ -254,17 +258,16 @@ std::vector<int> WriteCables(std::ostream& out,
 {
   std::vector<int> interior;
   std::vector<std::string> laws;
-  for (std::size_t k = 0; k < cables.Written.size(); ++k)
+  for (const DeckCables::Written& written : cables.Cables)
   {
-    const closure::Cable& cable = *cables.Written[k];
+    const closure::Cable& cable = *written.Cable;
     const closure::Chain& chain = cables.Chordae.Chains[static_cast<std::size_t>(cable.Chain)];
     interior.insert(interior.end(), chain.Interior.begin(), chain.Interior.end());
     const double distance = (model.Nodes[cable.Node[1]] - model.Nodes[cable.Node[0]]).norm();
     const double slack = cable.Length - distance;
     const int id = ++lastId;
     const std::string set =
-      std::string(cables.WrittenSection[k]->Role == SectionRole::Neochordae ? "NEOCHORD"
-                                                                            : "CHORD") +
+      std::string(written.Owner->Role == SectionRole::Neochordae ? "NEOCHORD" : "CHORD") +
       "_CABLE_" + std::to_string(id);
     out << "*ELEMENT, TYPE=SPRINGA, ELSET=" << set << "\n"
         << id << ", " << cable.Node[0] + 1 << ", " << cable.Node[1] + 1 << "\n";
@@ -273,7 +276,7 @@ std::vector<int> WriteCables(std::ostream& out,
                    Numbers({ 0.0, slack }) + "\n" +
                    Numbers({ cable.Stiffness, slack + cable.Length }) + "\n");
   }
-  if (cables.Written.empty())
+  if (cables.Cables.empty())
   {
     return interior;
   }
