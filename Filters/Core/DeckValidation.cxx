@@ -361,10 +361,13 @@ std::vector<std::string> ValidateDeckInput(const FEModel& model, const DeckOptio
   CheckRepairs(problems, model, plan);
   if (options.Dialect == DeckDialect::CalculiX)
   {
+    // Only chordae written as B31 beams need a section axis; cables have none.
+    const deck::ElementTypes types = deck::CalculixElementTypes(options);
     for (const deck::Section& section : plan.Sections)
     {
       Point3 axis;
-      if (!deck::IsLeafletRole(section.Role) && !deck::ChooseBeamAxis(model, section, axis))
+      if (!deck::IsLeafletRole(section.Role) && !deck::WrittenAsCables(section, types) &&
+          !deck::ChooseBeamAxis(model, section, axis))
       {
         problems.push_back("the chordae of " + section.SetName +
                            " run in every direction: no CalculiX beam section axis fits them");

@@ -621,6 +621,44 @@ void TestCableChordae()
               interior);
 }
 
+/// CalculiX beams need one section axis that no chord of the section runs along; cables need
+/// none. A papillary tip fanning chordae along all 13 candidate axes (the coordinate axes, the
+/// face and the body diagonals) is refused as beams, and written as cables, or as neochordae
+/// (always cables in this dialect).
+void TestBeamAxisOnlyForBeams()
+{
+  FEModel m = mitraltest::TinyValve();
+  const Point3 directions[] = {
+    { 1, 0, 0 }, { 0, 1, 0 },  { 0, 0, 1 }, { 1, 1, 0 },  { 1, -1, 0 }, { 1, 0, 1 },  { 1, 0, -1 },
+    { 0, 1, 1 }, { 0, 1, -1 }, { 1, 1, 1 }, { 1, 1, -1 }, { 1, -1, 1 }, { -1, 1, 1 },
+  };
+  std::vector<int>& chordae = m.ElementSets[2].second;
+  for (const Point3& d : directions)
+  {
+    const int end = static_cast<int>(m.Nodes.size());
+    m.Nodes.push_back(m.Nodes[9] - 2.0 * d.normalized());
+    m.NodeSets[5].second.push_back(end);
+    chordae.push_back(m.AddElement(ElementKind::Truss, { 9, end }));
+  }
+  m.FiberDirection.resize(m.Kinds.size(), Point3::Zero());
+  m.CrossFiberDirection.resize(m.Kinds.size(), Point3::Zero());
+  m.SutureDisplacement.resize(m.Nodes.size(), Point3::Zero());
+  DeckOptions calculix;
+  calculix.Dialect = DeckDialect::CalculiX;
+  CHECK(ValidateDeckInput(m, calculix).size() == 1);
+  ExpectRefused(m,
+                calculix,
+                "the chordae of SEC_CHORDAE_MAIN run in every direction: no CalculiX beam "
+                "section axis fits them");
+  DeckOptions cables = calculix;
+  cables.CalculixChordaeCables = true;
+  CHECK(ValidateDeckInput(m, cables).empty());
+  CHECK(CountLinesStarting(Deck(m, cables), "*ELEMENT, TYPE=SPRINGA, ELSET=CHORD_CABLE_") == 14);
+  m.ElementSets[2].first = "NEOCHORDAE";
+  CHECK(ValidateDeckInput(m, calculix).empty());
+  CHECK(ValidateDeckInput(m, DeckOptions()).empty()); // Abaqus trusses need no axis
+}
+
 void TestValveLike(const std::string& outputFolder)
 {
   for (bool resect : { false, true })
@@ -672,6 +710,7 @@ int main(int argc, char* argv[])
   TestRepairSteps();
   TestAtomicWrite();
   TestCableChordae();
+  TestBeamAxisOnlyForBeams();
   TestValveLike(outputFolder);
   return mitraltest::Finish("TestAbaqusDeck");
 }
