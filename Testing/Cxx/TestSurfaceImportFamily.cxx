@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkSurfaceToPointCloud on every member of the varied-valve family (open and closed valves,
 // saddles, tilts, prolapse, asymmetric commissures, noise, any pose): each cloud is meshed with
-// PointCloudToLeaflet, its surface and annulus nodes are sampled back into a 36 x 10 cloud, and
-// that cloud is meshed again. The rebuilt leaflet must lie on the original one and cover it
-// (both ways within 1 mm on every member; the figure against the 0.1 mm target is printed:
-// a 36 x 10 resampling evenly in angle cannot hold a narrow hump or a commissure notch that
-// closely), have no fold and a minimum angle of at least 15 degrees, except the known
-// shortfalls listed below, which are measured and printed. One valve's annulus goes through a
+// PointCloudToLeaflet, its surface and annulus nodes are sampled back into a cloud, and that
+// cloud is meshed again, in two passes.
+// - Defaults: the leaflet meshed 120 x 15, sampled 36 x 10. The rebuilt leaflet must lie on the
+//   original one and cover it both ways within 1 mm (against 0.1 mm, printed: a 36 x 10
+//   resampling cannot hold a narrow hump or a commissure notch that closely), with no fold and
+//   a minimum angle of at least 15 degrees.
+// - Fidelity: both leaflets meshed 360 x 45, as fine as a segmentation's surface, so that the
+//   facets' sag (up to 0.3 mm on the prolapsing humps at 120 x 15) is not counted as import
+//   error; sampled 240 x 45. Every open member must come back within 0.1 mm both ways, with no
+//   fold.
+// Known shortfalls, listed below, are measured and printed. One valve's annulus goes through a
 // Slicer .mrk.json in RAS and vtkSlicerMarkupsReader.
 #include "FilterTestUtilities.h"
 #include "MarkupsTestFiles.h"
@@ -34,19 +39,38 @@ using mitraltest::FieldValue;
 
 namespace
 {
-constexpr int Columns = 36;
-constexpr int Rows = 10;
+/// How finely the original leaflet is meshed, how densely it is sampled, and the rebuilt
+/// leaflet meshed.
+struct Pass
+{
+  const char* Name;
+  int MeshColumns, MeshRows;     ///< PointCloudToLeaflet's resolution, both meshes
+  int SampleColumns, SampleRows; ///< SurfaceToPointCloud's points
+  bool Fidelity;                 ///< the 0.1 mm target is asserted on open valves
+};
+constexpr Pass Defaults = { "defaults", 120, 15, 36, 10, false };
+constexpr Pass Fidelity = { "fidelity", 360, 45, 240, 45, true };
 constexpr double NoisySmoothing = mitraltest::FamilyNoisySmoothing; ///< as TestValveFamily meshes the noisy members
 constexpr double Bound = 1.0;          ///< mm, both ways between the two leaflet surfaces
 constexpr double Target = 0.1;         ///< mm, the figure aimed at (printed)
 constexpr double MinimumAngle = 15.0;  ///< degrees
 
-/// What these members do not meet yet; measured and printed, not asserted.
+/// What these members do not meet yet; measured and printed, not asserted. Checks of the
+/// fidelity pass are prefixed "fidelity ".
 const std::map<std::string, std::vector<std::string>> KnownShortfalls = {
   // A one-sheet closed valve: the commissure angles come from the free-edge tips, about 2
   // degrees off the annulus commissures, so a column next to a commissure can go to the wrong
   // leaflet and fold.
-  { "c04_closed_billow_P2_36x12", { "folds", "angle" } },
+  { "c04_closed_billow_P2_36x12", { "folds", "angle", "fidelity folds", "fidelity angle" } },
+  // The noisy 6 mm A2 hump, meshed smoothed (min angle 12.6 degrees at 360 x 45): its rebuilt
+  // cloud folds twice on the hump's flank (smallest angle 14.3 degrees), 0.10-0.11 mm off.
+  { "p02_prolapse_A2_48x12", { "fidelity folds", "fidelity target", "fidelity angle" } },
+  // Closed valves from a finely meshed surface: next to a commissure a covering leaflet's
+  // column passes beside its end on the free edge (by 2.0-3.4 mm) and goes on straight to
+  // it, off the surface and back toward the annulus, which folds the rebuilt cloud there.
+  { "c01_closed_36x10", { "fidelity folds", "fidelity angle" } },
+  { "c02_closed_asym_48x12", { "fidelity folds", "fidelity angle" } },
+  { "c03_closed_posed_40x10", { "fidelity folds", "fidelity angle" } },
 };
 
 void Expect(const std::string& valve, const std::string& check, bool ok)
@@ -68,6 +92,7 @@ using mitraltest::WorstDistance;
 vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkDataObject* cloud,
                                           int columns,
                                           double smoothing,
+                                          const Pass& pass,
                                           mitraltest::MessageCatcher* catcher)
 {
   vtkNew<vtkPointCloudToLeaflet> filter;
@@ -75,6 +100,8 @@ vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkDataObject* cloud,
   filter->SetInputData(cloud);
   filter->SetCircumferentialPoints(columns);
   filter->SetSmoothing(smoothing);
+  filter->SetCircumferentialResolution(pass.MeshColumns);
+  filter->SetRadialResolution(pass.MeshRows);
   filter->Update();
   auto mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
   mesh->ShallowCopy(filter->GetOutput());
@@ -134,16 +161,18 @@ struct Figures
   double RebuiltToOriginal = 0.0;
   double OriginalToRebuilt = 0.0;
   double MinimumAngle = 0.0;
+  bool WithinTarget = false;
 };
 
-Figures CheckValve(const mitraltest::FamilyValve& valve, bool markups)
+Figures CheckValve(const mitraltest::FamilyValve& valve, const Pass& pass, bool markups)
 {
   Figures figures;
+  const std::string prefix = pass.Fidelity ? "fidelity " : "";
   vtkSmartPointer<vtkPolyData> traced = mitraltest::ReadCloudCsv(valve.Csv);
   CHECK(traced->GetNumberOfPoints() == valve.Columns * valve.Rows);
   vtkNew<mitraltest::MessageCatcher> originalMessages;
-  vtkSmartPointer<vtkUnstructuredGrid> original = Mesh(
-    traced, valve.Columns, valve.Smooth ? 0.0 : NoisySmoothing, originalMessages);
+  vtkSmartPointer<vtkUnstructuredGrid> original =
+    Mesh(traced, valve.Columns, valve.Smooth ? 0.0 : NoisySmoothing, pass, originalMessages);
   CHECK(originalMessages->Error.empty() && original->GetNumberOfCells() > 0);
 
   // What a segmentation exported from Slicer holds: the leaflet surface and the annulus curve.
@@ -163,15 +192,15 @@ Figures CheckValve(const mitraltest::FamilyValve& valve, bool markups)
   samplerMessages->Watch(sampler->GetExecutive());
   sampler->SetInputData(0, surface);
   sampler->SetAnnulusData(annulus);
-  const int columns = Columns;
-  const int rows = Rows;
+  const int columns = pass.SampleColumns;
+  const int rows = pass.SampleRows;
   sampler->SetCircumferentialPoints(columns);
   sampler->SetRadialPoints(rows);
   sampler->Update();
   vtkPolyData* cloud = sampler->GetOutput();
 
   vtkNew<mitraltest::MessageCatcher> rebuiltMessages;
-  vtkSmartPointer<vtkUnstructuredGrid> rebuilt = Mesh(cloud, columns, 0.0, rebuiltMessages);
+  vtkSmartPointer<vtkUnstructuredGrid> rebuilt = Mesh(cloud, columns, 0.0, pass, rebuiltMessages);
   const bool sampled = cloud->GetNumberOfPoints() == columns * rows;
   const bool meshed = rebuilt->GetNumberOfCells() > 0;
   const bool folds = rebuiltMessages->WarningHas("folds over itself");
@@ -198,14 +227,18 @@ Figures CheckValve(const mitraltest::FamilyValve& valve, bool markups)
   CHECK(samplerMessages->Error.empty());
   CHECK(sampled);
   CHECK(meshed && rebuiltMessages->Error.empty());
-  Expect(valve.Name, "folds", !folds);
+  Expect(valve.Name, prefix + "folds", !folds);
   CHECK(figures.RebuiltToOriginal <= Bound);
   CHECK(figures.OriginalToRebuilt <= Bound);
-  std::cout << "  " << (std::max(figures.RebuiltToOriginal, figures.OriginalToRebuilt) <= Target
-                          ? "within"
-                          : "outside")
-            << " the 0.1 mm target\n";
-  Expect(valve.Name, "angle", figures.MinimumAngle >= MinimumAngle);
+  const bool withinTarget =
+    std::max(figures.RebuiltToOriginal, figures.OriginalToRebuilt) <= Target;
+  std::cout << "  " << (withinTarget ? "within" : "outside") << " the 0.1 mm target\n";
+  if (pass.Fidelity && !valve.Closed)
+  {
+    Expect(valve.Name, prefix + "target", withinTarget);
+  }
+  Expect(valve.Name, prefix + "angle", figures.MinimumAngle >= MinimumAngle);
+  figures.WithinTarget = withinTarget;
   return figures;
 }
 }
@@ -220,22 +253,35 @@ int main(int argc, char* argv[])
   CHECK(family.size() >= 20);
   int closed = 0;
   int noisy = 0;
-  Figures worst;
-  worst.MinimumAngle = 180.0;
   for (const mitraltest::FamilyValve& valve : family)
   {
-    const Figures figures = CheckValve(valve, valve.Closed && closed == 0);
     closed += valve.Closed ? 1 : 0;
     noisy += valve.Smooth ? 0 : 1;
-    worst.RebuiltToOriginal = std::max(worst.RebuiltToOriginal, figures.RebuiltToOriginal);
-    worst.OriginalToRebuilt = std::max(worst.OriginalToRebuilt, figures.OriginalToRebuilt);
-    worst.MinimumAngle = std::min(worst.MinimumAngle, figures.MinimumAngle);
   }
-  std::cout << std::setprecision(3) << family.size() << " valves (" << closed << " closed, "
-            << noisy << " noisy): rebuilt nodes within " << worst.RebuiltToOriginal
-            << " mm of the original surface, original nodes within " << worst.OriginalToRebuilt
-            << " mm of the rebuilt one, min angle " << std::setprecision(1) << worst.MinimumAngle
-            << " deg\n";
+  for (const Pass& pass : { Defaults, Fidelity })
+  {
+    std::cout << "-- " << pass.Name << ": meshed " << pass.MeshColumns << " x " << pass.MeshRows
+              << ", sampled " << pass.SampleColumns << " x " << pass.SampleRows << "\n";
+    Figures worst;
+    worst.MinimumAngle = 180.0;
+    int openWithin = 0;
+    bool markups = !pass.Fidelity;
+    for (const mitraltest::FamilyValve& valve : family)
+    {
+      const Figures figures = CheckValve(valve, pass, markups && valve.Closed);
+      markups = markups && !valve.Closed;
+      openWithin += !valve.Closed && figures.WithinTarget ? 1 : 0;
+      worst.RebuiltToOriginal = std::max(worst.RebuiltToOriginal, figures.RebuiltToOriginal);
+      worst.OriginalToRebuilt = std::max(worst.OriginalToRebuilt, figures.OriginalToRebuilt);
+      worst.MinimumAngle = std::min(worst.MinimumAngle, figures.MinimumAngle);
+    }
+    std::cout << std::setprecision(3) << pass.Name << ": " << family.size() << " valves (" << closed
+              << " closed, " << noisy << " noisy): rebuilt nodes within " << worst.RebuiltToOriginal
+              << " mm of the original surface, original nodes within " << worst.OriginalToRebuilt
+              << " mm of the rebuilt one, min angle " << std::setprecision(1) << worst.MinimumAngle
+              << " deg; " << openWithin << " of " << family.size() - closed
+              << " open valves within 0.1 mm both ways\n";
+  }
   CHECK(closed >= 4);
   CHECK(noisy >= 1);
   return mitraltest::Finish("TestSurfaceImportFamily");
