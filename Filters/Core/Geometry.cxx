@@ -143,55 +143,75 @@ double PolygonArea(const Point3* corners, int count)
   return 0.5 * sum.norm();
 }
 
-double PointTriangleDistance(const Point3& p, const Point3& a, const Point3& b, const Point3& c)
+bool ClosestPointOnTriangle(const Point3& p,
+                            const Point3& a,
+                            const Point3& b,
+                            const Point3& c,
+                            double w[3])
 {
-  // Closest point by Voronoi regions of the triangle (Ericson, Real-Time Collision Detection).
-  const Point3 ab = b - a;
-  const Point3 ac = c - a;
-  const Point3 ap = p - a;
-  const double d1 = ab.dot(ap);
-  const double d2 = ac.dot(ap);
+  const Point3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0.0 && d2 <= 0.0)
   {
-    return ap.norm();
+    w[0] = 1.0, w[1] = 0.0, w[2] = 0.0;
+    return false;
   }
   const Point3 bp = p - b;
-  const double d3 = ab.dot(bp);
-  const double d4 = ac.dot(bp);
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
   if (d3 >= 0.0 && d4 <= d3)
   {
-    return bp.norm();
+    w[0] = 0.0, w[1] = 1.0, w[2] = 0.0;
+    return false;
   }
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
   {
-    return (p - (a + d1 / (d1 - d3) * ab)).norm();
+    const double t = d1 / (d1 - d3);
+    w[0] = 1.0 - t, w[1] = t, w[2] = 0.0;
+    return false;
   }
   const Point3 cp = p - c;
-  const double d5 = ab.dot(cp);
-  const double d6 = ac.dot(cp);
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
   if (d6 >= 0.0 && d5 <= d6)
   {
-    return cp.norm();
+    w[0] = 0.0, w[1] = 0.0, w[2] = 1.0;
+    return false;
   }
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
   {
-    return (p - (a + d2 / (d2 - d6) * ac)).norm();
+    const double t = d2 / (d2 - d6);
+    w[0] = 1.0 - t, w[1] = 0.0, w[2] = t;
+    return false;
   }
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
   {
-    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    w[0] = 0.0, w[1] = 1.0 - t, w[2] = t;
+    return false;
   }
-  const double denominator = va + vb + vc;
-  if (!(denominator > 0.0))
+  const double sum = va + vb + vc;
+  if (!(sum > 0.0))
   {
-    return std::min({ ap.norm(), bp.norm(), cp.norm() });
+    // A degenerate triangle: its nearest corner.
+    const double corners[3] = { ap.squaredNorm(), bp.squaredNorm(), cp.squaredNorm() };
+    const int k = static_cast<int>(std::min_element(corners, corners + 3) - corners);
+    w[0] = k == 0, w[1] = k == 1, w[2] = k == 2;
+    return false;
   }
-  const double v = vb / denominator;
-  const double w = vc / denominator;
-  return (p - (a + v * ab + w * ac)).norm();
+  const double denominator = 1.0 / sum;
+  w[1] = vb * denominator;
+  w[2] = vc * denominator;
+  w[0] = 1.0 - w[1] - w[2];
+  return true;
+}
+
+double PointTriangleDistance(const Point3& p, const Point3& a, const Point3& b, const Point3& c)
+{
+  double w[3];
+  ClosestPointOnTriangle(p, a, b, c, w);
+  return (p - (w[0] * a + w[1] * b + w[2] * c)).norm();
 }
 
 bool SegmentCrossesTriangle(const Point3& p,

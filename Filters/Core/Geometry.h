@@ -53,6 +53,15 @@ Point3 LoopPoint(const std::vector<Point3>& loop, double t);
 Point3 PolygonNormal(const Point3* corners, int count);
 double PolygonArea(const Point3* corners, int count);
 
+/// Closest point of the triangle (a, b, c) to @p p, by the triangle's Voronoi regions: its
+/// barycentric weights @p w, and whether it lies inside the triangle (not on an edge or a
+/// corner; a degenerate triangle gives its nearest corner).
+bool ClosestPointOnTriangle(const Point3& p,
+                            const Point3& a,
+                            const Point3& b,
+                            const Point3& c,
+                            double w[3]);
+
 /// Distance from @p p to the triangle (a, b, c).
 double PointTriangleDistance(const Point3& p, const Point3& a, const Point3& b, const Point3& c);
 

@@ -20,61 +20,6 @@ inline std::uint64_t PairKey(int triangle, int node)
 }
 } // namespace
 
-bool ClosestPointOnTriangle(const Point3& p,
-                            const Point3& a,
-                            const Point3& b,
-                            const Point3& c,
-                            double w[3])
-{
-  const Point3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    w[0] = 1.0, w[1] = 0.0, w[2] = 0.0;
-    return false;
-  }
-  const Point3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    w[0] = 0.0, w[1] = 1.0, w[2] = 0.0;
-    return false;
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    const double t = d1 / (d1 - d3);
-    w[0] = 1.0 - t, w[1] = t, w[2] = 0.0;
-    return false;
-  }
-  const Point3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    w[0] = 0.0, w[1] = 0.0, w[2] = 1.0;
-    return false;
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    const double t = d2 / (d2 - d6);
-    w[0] = 1.0 - t, w[1] = 0.0, w[2] = t;
-    return false;
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-  {
-    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    w[0] = 0.0, w[1] = 1.0 - t, w[2] = t;
-    return false;
-  }
-  const double denominator = 1.0 / (va + vb + vc);
-  w[1] = vb * denominator;
-  w[2] = vc * denominator;
-  w[0] = 1.0 - w[1] - w[2];
-  return true;
-}
-
 void LeafletContact::Setup(int nodeCount,
                            const std::vector<Membrane>& membranes,
                            double thickness,

@@ -20,14 +20,7 @@
 
 namespace mitral::closure
 {
-/// Closest point of the triangle (a, b, c) to @p p by its Voronoi regions:
-/// barycentric weights
-/// @p w, and whether it lies inside the triangle (not on an edge or a corner).
-bool ClosestPointOnTriangle(const Point3& p,
-                            const Point3& a,
-                            const Point3& b,
-                            const Point3& c,
-                            double w[3]);
+using mitral::ClosestPointOnTriangle;
 
 /// A candidate contact: a node and a membrane triangle, and the side of the
 /// triangle the node was on when they first came within 2 h (+1 along its

@@ -21,6 +21,9 @@ constexpr double TraceStepFraction = 0.03;  ///< valley-tracing step, of the mea
 /// Boundary edges farther than this (of the mean annulus radius) from the annulus curve are the
 /// free edge.
 constexpr double FreeEdgeFraction = 0.1;
+/// A column whose cut passes farther than this fraction of the mean radius beside its end on the
+/// covering leaflet's free edge goes the shortest way over the surface instead.
+constexpr double ShortcutFraction = 0.05;
 
 bool Fail(std::string* error, const std::string& message)
 {
@@ -156,7 +159,8 @@ class ColumnSolver
 {
 public:
   ColumnSolver(const SurfaceMesh& mesh, const AnnulusCurve& annulus)
-    : Valve(annulus)
+    : Mesh(mesh)
+    , Valve(annulus)
     , Cutter(mesh, annulus.Normal, annulus.Centre, ValleyRiseFraction * annulus.MeanRadius)
     , FreeEdge(FreeEdgeChains(mesh, annulus))
   {
@@ -223,7 +227,16 @@ public:
       {
         path.End = ColumnEnd::Coaptation; // cut short at the line, where the leaflets meet
       }
-      if (this->OwnFreeEdge && miss > 1e-6 * this->Valve.MeanRadius)
+      if (this->OwnFreeEdge && miss > ShortcutFraction * this->Valve.MeanRadius)
+      {
+        // The cut passes well beside its end on the free edge: next to a commissure the
+        // covering leaflet's free edge runs almost along the planes. The column takes the
+        // shortest way over the surface from the annulus to its end instead.
+        path.Points = ShortestSurfacePath(this->Mesh, *start, target);
+        path.End = ColumnEnd::FreeEdge;
+        miss = 0.0;
+      }
+      else if (this->OwnFreeEdge && miss > 1e-6 * this->Valve.MeanRadius)
       {
         // The cut passes beside its end on the free edge (next to a commissure's tip, where the
         // sheet curls): the column goes on straight from its closest approach to that end.
@@ -565,6 +578,7 @@ private:
     return points;
   }
 
+  const SurfaceMesh& Mesh;
   const AnnulusCurve& Valve;
   PlaneCutter Cutter;
   std::vector<Chain> FreeEdge;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <queue>
 #include <sstream>
 #include <unordered_map>
 
@@ -353,6 +354,156 @@ double TruncateAt(std::vector<Point3>& path, const Point3& target)
   path.resize(bestSegment + 1);
   path.back() = bestPoint;
   return best;
+}
+
+namespace
+{
+/// Sweeps that straighten a shortest edge path over the surface.
+constexpr int StraighteningSweeps = 10;
+
+/// The node of @p nodes nearest @p p.
+int NearestNode(const std::vector<Point3>& nodes, const Point3& p)
+{
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+  {
+    if ((nodes[k] - p).squaredNorm() < (nodes[best] - p).squaredNorm())
+    {
+      best = k;
+    }
+  }
+  return static_cast<int>(best);
+}
+
+/// Dijkstra over the mesh edges: the nodes from @p source to @p sink (empty when they are not
+/// connected).
+std::vector<int> EdgeRoute(const SurfaceMesh& mesh, int source, int sink)
+{
+  const std::vector<Point3>& nodes = mesh.GetNodes();
+  std::vector<std::vector<int>> neighbours(nodes.size());
+  for (const std::array<int, 2>& edge : mesh.GetEdges())
+  {
+    neighbours[static_cast<std::size_t>(edge[0])].push_back(edge[1]);
+    neighbours[static_cast<std::size_t>(edge[1])].push_back(edge[0]);
+  }
+  std::vector<double> distance(nodes.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> previous(nodes.size(), -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  distance[static_cast<std::size_t>(source)] = 0.0;
+  queue.push({ 0.0, source });
+  while (!queue.empty())
+  {
+    const auto [d, n] = queue.top();
+    queue.pop();
+    if (n == sink)
+    {
+      break;
+    }
+    if (d > distance[static_cast<std::size_t>(n)])
+    {
+      continue;
+    }
+    for (int m : neighbours[static_cast<std::size_t>(n)])
+    {
+      const double through =
+        d + (nodes[static_cast<std::size_t>(m)] - nodes[static_cast<std::size_t>(n)]).norm();
+      if (through < distance[static_cast<std::size_t>(m)])
+      {
+        distance[static_cast<std::size_t>(m)] = through;
+        previous[static_cast<std::size_t>(m)] = n;
+        queue.push({ through, m });
+      }
+    }
+  }
+  std::vector<int> route;
+  if (source != sink && previous[static_cast<std::size_t>(sink)] < 0)
+  {
+    return route;
+  }
+  for (int n = sink; n >= 0; n = previous[static_cast<std::size_t>(n)])
+  {
+    route.push_back(n);
+  }
+  std::reverse(route.begin(), route.end());
+  return route;
+}
+
+/// The point of the triangles @p near of @p mesh nearest @p p.
+Point3 ProjectOnto(const SurfaceMesh& mesh, const std::vector<int>& near, const Point3& p)
+{
+  const std::vector<Point3>& nodes = mesh.GetNodes();
+  Point3 best = p;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (int t : near)
+  {
+    const std::array<int, 3>& corners = mesh.GetTriangles()[static_cast<std::size_t>(t)];
+    const Point3& a = nodes[static_cast<std::size_t>(corners[0])];
+    const Point3& b = nodes[static_cast<std::size_t>(corners[1])];
+    const Point3& c = nodes[static_cast<std::size_t>(corners[2])];
+    double w[3];
+    ClosestPointOnTriangle(p, a, b, c, w);
+    const Point3 x = w[0] * a + w[1] * b + w[2] * c;
+    if ((x - p).squaredNorm() < bestDistance)
+    {
+      bestDistance = (x - p).squaredNorm();
+      best = x;
+    }
+  }
+  return best;
+}
+}
+
+std::vector<Point3> ShortestSurfacePath(const SurfaceMesh& mesh,
+                                        const Point3& from,
+                                        const Point3& to)
+{
+  const std::vector<Point3>& nodes = mesh.GetNodes();
+  if (nodes.empty())
+  {
+    return { from, to };
+  }
+  const std::vector<int> route = EdgeRoute(mesh, NearestNode(nodes, from), NearestNode(nodes, to));
+  if (route.empty())
+  {
+    return { from, to };
+  }
+  std::vector<Point3> path{ from };
+  for (int n : route)
+  {
+    path.push_back(nodes[static_cast<std::size_t>(n)]);
+  }
+  path.push_back(to);
+  // Straighten it: each sweep moves every inner point halfway to its neighbours' midpoint and
+  // back onto the surface (the triangles within three of the path's longest steps of it).
+  double step = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k)
+  {
+    step = std::max(step, (path[k] - path[k - 1]).norm());
+  }
+  std::vector<int> near;
+  for (std::size_t t = 0; t < mesh.GetTriangles().size(); ++t)
+  {
+    const Point3& corner = nodes[static_cast<std::size_t>(mesh.GetTriangles()[t][0])];
+    for (const Point3& q : path)
+    {
+      if ((corner - q).norm() < 3.0 * step)
+      {
+        near.push_back(static_cast<int>(t));
+        break;
+      }
+    }
+  }
+  for (int sweep = 0; sweep < StraighteningSweeps && path.size() > 2; ++sweep)
+  {
+    std::vector<Point3> next = path;
+    for (std::size_t k = 1; k + 1 < path.size(); ++k)
+    {
+      next[k] = ProjectOnto(mesh, near, 0.5 * path[k] + 0.25 * (path[k - 1] + path[k + 1]));
+    }
+    path = std::move(next);
+  }
+  return path;
 }
 
 double SegmentDistance(const Point3& p, const Point3& a, const Point3& b)

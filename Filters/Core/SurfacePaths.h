@@ -140,6 +140,14 @@ std::vector<Point3> ResampleByLength(const std::vector<Point3>& points, int coun
 /// point's distance to the target.
 double TruncateAt(std::vector<Point3>& path, const Point3& target);
 
+/// A short way over the surface from @p from to @p to, where no plane cut reaches: the shortest
+/// path along the edges of @p mesh between their nearest nodes (Dijkstra), straightened on the
+/// surface, with @p from and @p to as its ends. Just the two points when the nodes are not
+/// connected.
+std::vector<Point3> ShortestSurfacePath(const SurfaceMesh& mesh,
+                                        const Point3& from,
+                                        const Point3& to);
+
 /// Distance from @p p to the segment (a, b).
 double SegmentDistance(const Point3& p, const Point3& a, const Point3& b);
 }

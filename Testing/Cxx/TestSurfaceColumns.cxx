@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -349,10 +350,73 @@ void TestBadInput()
 }
 }
 
+/// The shortest way over a half cylinder (radius 10 mm, 60 x 40 quads split in two) between two
+/// points on it: it keeps both ends exactly, stays on the surface, and is about as long as the
+/// helix between them, the true geodesic; a disconnected surface gives the two points alone.
+void TestShortestSurfacePath()
+{
+  constexpr double Radius = 10.0;
+  constexpr int Around = 60, Along = 40;
+  TriangleSurface surface;
+  for (int i = 0; i <= Around; ++i)
+  {
+    for (int j = 0; j <= Along; ++j)
+    {
+      const double phi = mitral::Pi * i / Around;
+      surface.Nodes.emplace_back(Radius * std::cos(phi), Radius * std::sin(phi), 0.5 * j);
+    }
+  }
+  const auto id = [](int i, int j) { return i * (Along + 1) + j; };
+  for (int i = 0; i < Around; ++i)
+  {
+    for (int j = 0; j < Along; ++j)
+    {
+      surface.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      surface.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  SurfaceMesh mesh;
+  std::string error;
+  CHECK(mesh.Build(surface, &error));
+  const Point3 from(Radius, 0.0, 1.3);
+  const Point3 to(Radius * std::cos(2.0), Radius * std::sin(2.0), 17.9);
+  const std::vector<Point3> path = ShortestSurfacePath(mesh, from, to);
+  CHECK(path.size() > 10);
+  CHECK(path.front() == from && path.back() == to);
+  double offSurface = 0.0;
+  for (const Point3& p : path)
+  {
+    offSurface = std::max(offSurface, std::fabs(std::hypot(p.x(), p.y()) - Radius));
+  }
+  // The facets lie within R (1 - cos(pi / 120)) = 3.4e-3 mm inside the cylinder.
+  CHECK(offSurface < 4e-3);
+  const double helix = std::hypot(Radius * 2.0, 17.9 - 1.3);
+  const double length = PolylineLength(path);
+  std::printf("shortest surface path: %zu points, %.3f mm (helix %.3f mm), at most %.4f mm off "
+              "the cylinder\n",
+              path.size(),
+              length,
+              helix,
+              offSurface);
+  CHECK(length >= helix - 0.05 && length <= 1.02 * helix);
+
+  TriangleSurface two = surface;
+  const int offset = static_cast<int>(two.Nodes.size());
+  two.Nodes.emplace_back(0, 0, 100);
+  two.Nodes.emplace_back(1, 0, 100);
+  two.Nodes.emplace_back(0, 1, 100);
+  two.Triangles.push_back({ offset, offset + 1, offset + 2 });
+  SurfaceMesh apart;
+  CHECK(apart.Build(two, &error));
+  const std::vector<Point3> none = ShortestSurfacePath(apart, from, Point3(0.2, 0.2, 100));
+  CHECK(none.size() == 2 && none.front() == from);
+}
+
 int main()
 {
   TestOpenValve();
   TestClosedValves();
   TestBadInput();
+  TestShortestSurfacePath();
   return mitraltest::Finish("TestSurfaceColumns");
 }

@@ -58,19 +58,16 @@ constexpr double MinimumAngle = 15.0;  ///< degrees
 /// What these members do not meet yet; measured and printed, not asserted. Checks of the
 /// fidelity pass are prefixed "fidelity ".
 const std::map<std::string, std::vector<std::string>> KnownShortfalls = {
-  // A one-sheet closed valve: the commissure angles come from the free-edge tips, about 2
-  // degrees off the annulus commissures, so a column next to a commissure can go to the wrong
-  // leaflet and fold.
-  { "c04_closed_billow_P2_36x12", { "folds", "angle", "fidelity folds", "fidelity angle" } },
   // The noisy 6 mm A2 hump, meshed smoothed (min angle 12.6 degrees at 360 x 45): its rebuilt
   // cloud folds twice on the hump's flank (smallest angle 14.3 degrees), 0.10-0.11 mm off.
   { "p02_prolapse_A2_48x12", { "fidelity folds", "fidelity target", "fidelity angle" } },
-  // Closed valves from a finely meshed surface: next to a commissure a covering leaflet's
-  // column passes beside its end on the free edge (by 2.0-3.4 mm) and goes on straight to
-  // it, off the surface and back toward the annulus, which folds the rebuilt cloud there.
+  // Closed valves sampled 240 x 45 from a finely meshed surface fold next to the commissures,
+  // where columns cut by planes and columns that go the shortest way over the surface to their
+  // ends on the free edge meet, and near the free edge there.
   { "c01_closed_36x10", { "fidelity folds", "fidelity angle" } },
   { "c02_closed_asym_48x12", { "fidelity folds", "fidelity angle" } },
   { "c03_closed_posed_40x10", { "fidelity folds", "fidelity angle" } },
+  { "c04_closed_billow_P2_36x12", { "fidelity folds", "fidelity angle" } },
 };
 
 void Expect(const std::string& valve, const std::string& check, bool ok)
