@@ -21,7 +21,9 @@ ChordaeRestLength Traced (the deck's chordae lengths) and the same peak pressure
 `--chordae cables` (the default) the deck's chordae are ValveClosure's own tension-only cables
 (AbaqusWriter CalculixChordae Cables); `beams` writes the deck's default B31 beams. The row
 compares the two deformed leaflets node by node (both keep the mesh's node order: ccx's node
-n is point n - 1): the root mean square and the largest distance, the mean displacement of each,
+n is point n - 1): the root mean square distance over both leaflets and over each leaflet's nodes
+(those of the ELSET_ANTERIOR and ELSET_POSTERIOR cells), the largest distance, the mean
+displacement of each,
 and ValveMetrics' closure rows on the ccx result (the valve's points moved by ccx's
 displacements) beside ValveClosure's own. The table goes to stdout and to OUT/closure_vs_ccx.md;
 the exit status counts the rows where either solver stopped short or, with --max-rms, the RMS
@@ -129,6 +131,21 @@ def leaflet_nodes(valve):
     return sorted(nodes)
 
 
+def set_nodes(valve, name):
+    """The nodes of the leaflet cells flagged in the cell array @p name (ELSET_ANTERIOR, ...)."""
+    flags = valve.GetCellData().GetArray(name)
+    nodes = set()
+    for c in range(valve.GetNumberOfCells()):
+        if flags is not None and flags.GetTuple1(c) != 0:
+            cell = valve.GetCell(c)
+            nodes.update(cell.GetPointId(k) for k in range(cell.GetNumberOfPoints()))
+    return sorted(nodes)
+
+
+def rms(values):
+    return math.sqrt(sum(v * v for v in values) / len(values)) if values else math.nan
+
+
 def distance(a, b):
     return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)))
 
@@ -152,15 +169,17 @@ def main():
                         "of ccx's as a failure")
     args = parser.parse_args()
     from mitralkit import MitralKitFilters as filters
-    header = ("| valve | mmHg | ccx | ccx s | RMS distance mm | largest mm | mean displacement: "
+    header = ("| valve | mmHg | ccx | ccx s | RMS distance mm | RMS anterior, posterior mm | "
+              "largest mm | mean displacement: "
               "ValveClosure, ccx mm | orifice: ValveClosure, ccx mm2 | coaptation: ValveClosure, ccx mm2 |")
-    lines = [header, "|" + "---|" * 9]
+    lines = [header, "|" + "---|" * 10]
     print(header, flush=True)
     failures = 0
     for case in args.cases.split(","):
         valve = plan_repair.build_valve(filters, os.path.join(ROOT, "Data", case + ".csv"),
                                         RESOLUTION, 1 if args.elements == "quad" else 0).valve
         nodes = leaflet_nodes(valve)
+        leaflets = [set_nodes(valve, "ELSET_" + side) for side in ("ANTERIOR", "POSTERIOR")]
         for fraction in [float(f) for f in args.fractions.split(",")]:
             pressure = PEAK * fraction
             folder = os.path.join(args.out, "%s_%g" % (case, fraction))
@@ -170,7 +189,7 @@ def main():
             cells = ["%s" % case, "%.0f" % pressure, status, "%.0f" % seconds]
             if positions is None or rows.get("Converged", 0.0) != 1.0:
                 failures += 1
-                cells += ["–"] * 5
+                cells += ["–"] * 6
                 if rows.get("Converged", 0.0) != 1.0:
                     cells[2] += "; ValveClosure stopped at %.1f mmHg" % rows.get("PressureReached", 0.0)
             else:
@@ -178,13 +197,15 @@ def main():
                 ours = sum(distance(closed.GetPoint(n), valve.GetPoint(n)) for n in nodes) / len(nodes)
                 theirs = sum(distance(positions[n], valve.GetPoint(n)) for n in nodes) / len(nodes)
                 measured = metrics_at(filters, valve, positions)
-                rms = math.sqrt(sum(g * g for g in gaps) / len(gaps))
+                whole = rms(gaps)
+                sides = [rms([distance(closed.GetPoint(n), positions[n]) for n in side])
+                         for side in leaflets]
                 ours_orifice = rows["RegurgitantOrificeArea"]
                 theirs_orifice = measured["RegurgitantOrificeArea"]
                 orifice_off = abs(ours_orifice - theirs_orifice) > \
                     args.max_orifice_difference * theirs_orifice
-                failures += 0 if rms <= args.max_rms and not orifice_off else 1
-                cells += ["%.2f" % rms, "%.2f" % max(gaps),
+                failures += 0 if whole <= args.max_rms and not orifice_off else 1
+                cells += ["%.2f" % whole, "%.2f, %.2f" % tuple(sides), "%.2f" % max(gaps),
                           "%.2f, %.2f" % (ours, theirs),
                           "%.1f, %.1f" % (rows["RegurgitantOrificeArea"], measured["RegurgitantOrificeArea"]),
                           "%.1f, %.1f" % (rows["CoaptationArea"], measured["CoaptationArea"])]
