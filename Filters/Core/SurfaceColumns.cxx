@@ -210,16 +210,10 @@ public:
       return this->AxisPath(theta);
     }
     SurfacePath path = this->Cutter.Follow(*start, normal.normalized(), *start, false);
-    if (path.Found && this->OwnFreeEdge && path.End == ColumnEnd::FreeEdge &&
-        this->OnFreeEdge(path.Points.back()) &&
-        (path.Points.back() - target).norm() <= FreeEdgeFraction * this->Valve.MeanRadius)
+    if (path.Found)
     {
-      // The column reaches its leaflet's free edge at its end: it ends there. (A cut that
-      // passes a commissure's tip and reaches the free edge elsewhere is cut short below.)
-      miss = (path.Points.back() - target).norm();
-    }
-    else if (path.Found)
-    {
+      // Cut short at its closest approach to its end. On a leaflet that ends on its own free
+      // edge every column ends exactly at its end there, so that the ends keep their order.
       const Point3 last = path.Points.back();
       miss = TruncateAt(path.Points, target);
       if (path.End == ColumnEnd::Loop ||
@@ -389,19 +383,6 @@ public:
   const std::vector<Point3>& GetLine() const { return this->Line; }
 
 private:
-  /// Whether @p p lies on the free edge.
-  bool OnFreeEdge(const Point3& p) const
-  {
-    for (const Chain& chain : this->FreeEdge)
-    {
-      if (PolylineDistance(chain.Points, p) < 1e-6 * this->Valve.MeanRadius)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-
   /// The free edge of the leaflet whose middle path ends at @p end, from the commissure nearer
   /// the angle @p first to the one nearer @p second: the free-edge chain through @p end, and on
   /// a closed chain (one sheet, both leaflets' free edges joined at the commissures) its arc
