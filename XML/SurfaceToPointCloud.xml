@@ -13,7 +13,10 @@
         valley where the leaflets of a closed valve meet (the coaptation line); its
         RadialPoints points are evenly spaced along it by arc length and lie on the surface. In
         a closed valve the leaflet that covers the valve axis has its columns matched in order
-        to the coaptation line between the commissures. Point index c*R + r, r = 0 on the
+        to the coaptation line between the commissures; next to a commissure, where that
+        leaflet's free edge runs along the planes, a column whose plane passes more than 5 % of
+        the mean annulus radius beside its end goes the shortest way over the surface to it
+        instead. Point index c*R + r, r = 0 on the
         annulus, columns counter-clockwise seen from the atrium (the side of the annulus plane
         away from the leaflets), column 0 in the middle of the arc of longest columns (the
         anterior leaflet). The output is in the input coordinates; feed it to Point Cloud To
