@@ -122,24 +122,25 @@ def metrics_at(filters, valve, positions):
     return cohort.measures(metrics.GetOutput())
 
 
-def leaflet_nodes(valve):
+def cell_nodes(valve, keep):
+    """The sorted nodes of the cells of @p valve for whose index @p keep is true."""
     nodes = set()
     for c in range(valve.GetNumberOfCells()):
-        cell = valve.GetCell(c)
-        if cell.GetNumberOfPoints() >= 3:
-            nodes.update(cell.GetPointId(k) for k in range(cell.GetNumberOfPoints()))
-    return sorted(nodes)
-
-
-def set_nodes(valve, name):
-    """The nodes of the leaflet cells flagged in the cell array @p name (ELSET_ANTERIOR, ...)."""
-    flags = valve.GetCellData().GetArray(name)
-    nodes = set()
-    for c in range(valve.GetNumberOfCells()):
-        if flags is not None and flags.GetTuple1(c) != 0:
+        if keep(c):
             cell = valve.GetCell(c)
             nodes.update(cell.GetPointId(k) for k in range(cell.GetNumberOfPoints()))
     return sorted(nodes)
+
+
+def leaflet_nodes(valve):
+    """The nodes of the leaflet cells (3 or more points)."""
+    return cell_nodes(valve, lambda c: valve.GetCell(c).GetNumberOfPoints() >= 3)
+
+
+def set_nodes(valve, name):
+    """The nodes of the cells flagged in the cell array @p name (ELSET_ANTERIOR, ...)."""
+    flags = valve.GetCellData().GetArray(name)
+    return cell_nodes(valve, lambda c: flags is not None and flags.GetTuple1(c) != 0)
 
 
 def rms(values):
@@ -193,13 +194,13 @@ def main():
                 if rows.get("Converged", 0.0) != 1.0:
                     cells[2] += "; ValveClosure stopped at %.1f mmHg" % rows.get("PressureReached", 0.0)
             else:
-                gaps = [distance(closed.GetPoint(n), positions[n]) for n in nodes]
+                gap = {n: distance(closed.GetPoint(n), positions[n]) for n in nodes}
+                gaps = list(gap.values())
                 ours = sum(distance(closed.GetPoint(n), valve.GetPoint(n)) for n in nodes) / len(nodes)
                 theirs = sum(distance(positions[n], valve.GetPoint(n)) for n in nodes) / len(nodes)
                 measured = metrics_at(filters, valve, positions)
                 whole = rms(gaps)
-                sides = [rms([distance(closed.GetPoint(n), positions[n]) for n in side])
-                         for side in leaflets]
+                sides = [rms([gap[n] for n in side]) for side in leaflets]
                 ours_orifice = rows["RegurgitantOrificeArea"]
                 theirs_orifice = measured["RegurgitantOrificeArea"]
                 orifice_off = abs(ours_orifice - theirs_orifice) > \
