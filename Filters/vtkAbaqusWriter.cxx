@@ -76,6 +76,7 @@ MITRAL_OPTION_SETTER(CycleStepTime, double, CycleStepTime)
 MITRAL_OPTION_SETTER(OutputIntervals, int, OutputIntervals)
 MITRAL_OPTION_SETTER(CalculixPressureFraction, double, CalculixPressureFraction)
 MITRAL_OPTION_SETTER(CalculixLeafletSpring, double, CalculixLeafletSpring)
+MITRAL_OPTION_SETTER(CalculixMassDamping, double, CalculixMassDamping)
 #undef MITRAL_OPTION_SETTER
 
 double vtkAbaqusWriter::GetLeafletThickness()
@@ -201,6 +202,21 @@ void vtkAbaqusWriter::SetCalculixChordae(int chordae)
   this->Modified();
 }
 
+void vtkAbaqusWriter::SetCalculixProcedure(int procedure)
+{
+  using P = mitral::CalculixStepProcedure;
+  if (procedure < 0 || procedure > 2)
+  {
+    vtkErrorMacro(<< "CalculixProcedure " << procedure
+                  << " is not one of 0 (Automatic), 1 (Static) and 2 (DampedDynamic); it stays "
+                  << static_cast<int>(this->Options->CalculixProcedure) << ".");
+    return;
+  }
+  const P chosen[] = { P::Automatic, P::Static, P::DampedDynamic };
+  this->Options->CalculixProcedure = chosen[procedure];
+  this->Modified();
+}
+
 vtkTypeBool vtkAbaqusWriter::ProcessRequest(vtkInformation* request,
                                             vtkInformationVector** inputVector,
                                             vtkInformationVector* outputVector)
@@ -305,4 +321,8 @@ void vtkAbaqusWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CalculixPressureFraction: " << o.CalculixPressureFraction << "\n";
   os << indent << "CalculixLeafletSpring: " << o.CalculixLeafletSpring << " N/mm\n";
   os << indent << "CalculixChordae: " << (o.CalculixChordaeCables ? "Cables" : "Beams") << "\n";
+  const char* const procedures[] = { "Automatic", "Static", "DampedDynamic" };
+  os << indent << "CalculixProcedure: " << procedures[static_cast<int>(o.CalculixProcedure)]
+     << "\n";
+  os << indent << "CalculixMassDamping: " << o.CalculixMassDamping << " /s\n";
 }

@@ -100,11 +100,15 @@ public:
   /// CalculiX substitutes: leaflet law (0 neo-Hooke, 1 Yeoh; another value is reported and
   /// ignored), the fraction of the peak pressure the static step reaches, and the grounded
   /// leaflet spring (N/mm); the chordae (0 B31 beams, 1 tension-only SPRINGA cables, as
-  /// ValveClosure models them; another value is reported and ignored).
+  /// ValveClosure models them; another value is reported and ignored); the steps (0
+  /// Automatic: damped dynamic with a ring, static otherwise; 1 Static; 2 DampedDynamic) and
+  /// the damped dynamic steps' mass-proportional damping (1/s).
   void SetCalculixLeafletLaw(int law);
   void SetCalculixPressureFraction(double value);
   void SetCalculixLeafletSpring(double value);
   void SetCalculixChordae(int chordae);
+  void SetCalculixProcedure(int procedure);
+  void SetCalculixMassDamping(double value);
   ///@}
 
   /// The options the next write uses.

@@ -174,6 +174,26 @@
           the chains' interior nodes are held. Neochordae are cables either way.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CalculixProcedure" command="SetCalculixProcedure" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Static"/>
+          <Entry value="2" text="DampedDynamic"/>
+        </EnumerationDomain>
+        <Documentation>
+          CalculiX dialect: how the steps are solved. Static: *STATIC NLGEOM steps, each load
+          ramped over the step. DampedDynamic: *DYNAMIC steps of unit pseudo-time with
+          mass-proportional damping (CalculixMassDamping), which carry the leaflets through
+          buckles; the pressure rises over the first half of its step and is held for the
+          second, so the motion settles onto the static equilibrium, and the .frd also holds
+          the velocities. Automatic (default): DampedDynamic for a deck with an annuloplasty
+          ring (a static step cannot pass the buckling the ring causes), Static otherwise.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CalculixMassDamping" command="SetCalculixMassDamping" number_of_elements="1" default_values="10000">
+        <DoubleRangeDomain name="range" min="1"/>
+        <Documentation>CalculiX dialect: mass-proportional damping alpha (1/s) of the damped dynamic steps, a numerical device over their pseudo-time, not blood. With 1e4 the normal sample's ring deck ends with the damping carrying 0.003 % of the pressure; with 1e6 it still carries more than the whole pressure at the end of the step.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>

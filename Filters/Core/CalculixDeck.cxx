@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The CalculiX 2.20 body of the deck: isotropic leaflet substitute, B31 (or cable) chordae,
-// stabilising springs, supports and static NLGEOM steps (suture, then the systolic pressure ramp).
+// stabilising springs, supports and static or damped dynamic NLGEOM steps (the repairs, then the
+// systolic pressure ramp).
 #include "ChordaeCables.h"
 #include "DeckSections.h"
 
@@ -14,10 +15,21 @@ namespace deck
 {
 namespace
 {
+/// The density, and with damped dynamic steps the mass-proportional damping.
+void WriteInertia(std::ostream& out, const DeckOptions& o, bool dynamic)
+{
+  out << "*DENSITY\n" << Number(o.Density) << "\n";
+  if (dynamic)
+  {
+    out << "*DAMPING, ALPHA=" << Number(o.CalculixMassDamping) << "\n";
+  }
+}
+
 void WriteLeafletMaterial(std::ostream& out,
                           const std::string& name,
                           const FungLeaflet& f,
-                          const DeckOptions& o)
+                          const DeckOptions& o,
+                          bool dynamic)
 {
   const double k = f.A1 + f.A2 + 2.0 * f.A3;
   const double mu = FungShearModulus(f);
@@ -41,13 +53,14 @@ void WriteLeafletMaterial(std::ostream& out,
         << Numbers({ f.C * k / 24.0, f.C * k * k / 576.0, f.C * k * k * k / 20736.0, d1, d1, d1 })
         << "\n";
   }
-  out << "*DENSITY\n" << Number(o.Density) << "\n";
+  WriteInertia(out, o, dynamic);
 }
 
 void WriteSectionsAndMaterials(std::ostream& out,
                                const FEModel& model,
                                const DeckPlan& plan,
-                               const DeckOptions& o)
+                               const DeckOptions& o,
+                               bool dynamic)
 {
   std::vector<std::string> written;
   const ElementTypes types = CalculixElementTypes(o);
@@ -63,14 +76,14 @@ void WriteSectionsAndMaterials(std::ostream& out,
       written.push_back(section.Material);
       if (leaflet)
       {
-        WriteLeafletMaterial(out, section.Material, LeafletFung(o, section.Role), o);
+        WriteLeafletMaterial(out, section.Material, LeafletFung(o, section.Role), o, dynamic);
       }
       else
       {
         const ChordaeMaterial chord = ChordaeFor(o, section.Role, model);
         out << "*MATERIAL, NAME=" << section.Material << "\n*ELASTIC\n"
-            << Numbers({ chord.YoungsModulus, chord.PoissonRatio }) << "\n*DENSITY\n"
-            << Number(o.Density) << "\n";
+            << Numbers({ chord.YoungsModulus, chord.PoissonRatio }) << "\n";
+        WriteInertia(out, o, dynamic);
       }
     }
     if (leaflet)
@@ -303,21 +316,47 @@ std::vector<int> WriteCables(std::ostream& out,
   return interior;
 }
 
-/// A static NLGEOM step of unit time: loads ramp linearly over it (CalculiX's default).
-void WriteStaticStep(std::ostream& out, double initial, double maximum)
+/// The amplitude of a damped dynamic pressure step: full at half the step, then held.
+const char* const SystoleAmplitude = "SYSTOLE";
+
+/// Whether the steps are damped dynamics (DeckOptions::CalculixProcedure).
+bool DampedDynamicSteps(const DeckPlan& plan, const DeckOptions& o)
 {
-  out << "*STEP, NLGEOM, INC=1000\n*STATIC\n"
-      << Numbers({ initial, 1, 1e-5, maximum }) << "\n"
-      << "** Increments grow after up to 6 iterations (default 4).\n"
+  if (o.CalculixProcedure != CalculixStepProcedure::Automatic)
+  {
+    return o.CalculixProcedure == CalculixStepProcedure::DampedDynamic;
+  }
+  return std::any_of(plan.RepairSteps.begin(),
+                     plan.RepairSteps.end(),
+                     [](const RepairStep& step)
+                     { return std::string(step.Kind->Step) == "ANNULOPLASTY"; });
+}
+
+/// An NLGEOM step of unit time, static or damped dynamic: loads ramp linearly over it
+/// (CalculiX's default for a static step; AMPLITUDE=RAMP for a dynamic one, whose default
+/// would apply them at once).
+void WriteStep(std::ostream& out, bool dynamic, double initial, double maximum)
+{
+  if (dynamic)
+  {
+    out << "*STEP, NLGEOM, INC=1000, AMPLITUDE=RAMP\n*DYNAMIC\n"
+        << Numbers({ std::min(initial, 0.01), 1, 1e-6, std::min(maximum, 0.05) }) << "\n";
+  }
+  else
+  {
+    out << "*STEP, NLGEOM, INC=1000\n*STATIC\n" << Numbers({ initial, 1, 1e-5, maximum }) << "\n";
+  }
+  out << "** Increments grow after up to 6 iterations (default 4).\n"
       << "*CONTROLS, PARAMETERS=TIME INCREMENTATION\n4, 8, 9, 16, 10, 6, 0, 5\n";
 }
 
 /// Results on the original shells and chordae (.frd); the free edge's displacements also go
 /// to the .dat, which lets a reader of the .frd be checked against ccx's own print.
-void WriteOutput(std::ostream& out, bool first, bool printFreeEdge)
+/// Damped dynamic steps also write the velocities, which say how far the motion settled.
+void WriteOutput(std::ostream& out, bool first, bool printFreeEdge, bool dynamic)
 {
-  out << "*NODE FILE" << (first ? ", OUTPUT=2D, FREQUENCY=1000" : "")
-      << "\nU, RF\n*EL FILE\nS, E\n";
+  out << "*NODE FILE" << (first ? ", OUTPUT=2D, FREQUENCY=1000" : "") << "\nU, RF"
+      << (dynamic ? ", V" : "") << "\n*EL FILE\nS, E\n";
   if (printFreeEdge)
   {
     out << "*NODE PRINT, NSET=FREE_EDGE" << (first ? ", FREQUENCY=1000" : "") << "\nU\n";
@@ -359,9 +398,11 @@ void WriteCalculixBody(std::ostream& out,
                        const DeckPlan& plan,
                        const DeckOptions& o)
 {
+  const bool dynamic = DampedDynamicSteps(plan, o);
   out << "** CalculiX 2.20 has no Fung law, no anisotropic hyperelasticity and no general\n"
-      << "** contact: isotropic leaflets, no contact, static NLGEOM steps.\n";
-  WriteSectionsAndMaterials(out, model, plan, o);
+      << "** contact: isotropic leaflets, no contact, " << (dynamic ? "damped dynamic" : "static")
+      << " NLGEOM steps.\n";
+  WriteSectionsAndMaterials(out, model, plan, o, dynamic);
   const DeckCables cables = PlanCables(model, plan, o);
   const std::vector<int> cableInterior =
     WriteCables(out, model, cables, o, WriteSprings(out, model, plan, o, cables.BranchNodes));
@@ -378,32 +419,42 @@ void WriteCalculixBody(std::ostream& out,
   }
   const std::vector<int>* freeEdge = FEModel::FindSet(model.NodeSets, "FREE_EDGE");
   const bool printFreeEdge = freeEdge && !freeEdge->empty();
-  // Each repair in a static step of its own (linear ramp) at zero pressure; the earlier ones
-  // are held.
+  if (dynamic)
+  {
+    out << "** Damped dynamic steps of unit pseudo-time: mass-proportional damping ALPHA = "
+        << Number(o.CalculixMassDamping) << " / s\n"
+        << "** carries the leaflets through the buckles the ring causes. The pressure rises over\n"
+        << "** the first half of its step and is held for the second, so the damped motion\n"
+        << "** settles onto the static equilibrium (the velocities V in the .frd show how far).\n"
+        << "*AMPLITUDE, NAME=" << SystoleAmplitude << "\n"
+        << Numbers({ 0, 0, 0.5, 1, 1, 1 }) << "\n";
+  }
+  // Each repair in a step of its own (linear ramp) at zero pressure; the earlier ones are held.
   for (std::size_t k = 0; k < plan.RepairSteps.size(); ++k)
   {
     const RepairStep& step = plan.RepairSteps[k];
     out << "** " << step.Kind->Step << " step (linear ramp). " << step.Kind->Applied << "\n";
-    WriteStaticStep(out, 0.1, 0.25);
+    WriteStep(out, dynamic, 0.1, 0.25);
     WriteHeldRepairs(out, model, plan, k);
     out << "*BOUNDARY\n";
     WriteRepairBoundary(out, model, step);
-    WriteOutput(out, k == 0, printFreeEdge);
+    WriteOutput(out, k == 0, printFreeEdge, dynamic);
   }
   const double pressure = o.CalculixPressureFraction * o.PeakSystolicPressure;
-  out << "** Pressure step: linear ramp to " << Number(o.CalculixPressureFraction)
-      << " of the peak systolic pressure (" << Number(pressure) << " MPa), in\n"
+  out << "** Pressure step: " << (dynamic ? "ramp over half the step, then held, " : "linear ramp ")
+      << "to " << Number(o.CalculixPressureFraction) << " of the peak systolic pressure ("
+      << Number(pressure) << " MPa), in\n"
       << "** increments of at most 5 %: larger ones overshoot into the Yeoh law's steep range.\n";
-  WriteStaticStep(out, 0.05, 0.05);
+  WriteStep(out, dynamic, 0.05, 0.05);
   WriteHeldRepairs(out, model, plan, plan.RepairSteps.size());
   if (!plan.LeafletElements.empty())
   {
     out << "** CalculiX pushes a positive shell pressure along the element normal, i.e. toward\n"
         << "** the ventricle here; the systolic load pushes toward the atrium, hence P < 0.\n"
-        << "*DLOAD\n"
+        << "*DLOAD" << (dynamic ? std::string(", AMPLITUDE=") + SystoleAmplitude : "") << "\n"
         << LeafletSetName << ", P, " << Number(-pressure) << "\n";
   }
-  WriteOutput(out, plan.RepairSteps.empty(), printFreeEdge);
+  WriteOutput(out, plan.RepairSteps.empty(), printFreeEdge, dynamic);
 }
 }
 }

@@ -37,6 +37,21 @@ enum class StepProcedure
   Implicit,        ///< Abaqus/Standard *DYNAMIC (implicit time integration)
 };
 
+/// How the CalculiX steps are solved.
+enum class CalculixStepProcedure
+{
+  /// DampedDynamic for a deck that carries an annuloplasty ring, Static otherwise: the ring
+  /// pulls the annulus in against leaflets that buckle, a bifurcation a static step cannot
+  /// pass (ccx stops at 74 % of the ring step on the normal sample).
+  Automatic,
+  Static, ///< *STATIC NLGEOM steps, each load ramped over the unit step time
+          /// *DYNAMIC NLGEOM steps of unit (pseudo-)time with mass-proportional damping
+          /// (CalculixMassDamping): the damping and the mass carry a leaflet through a buckle, and
+          /// the pressure step ramps over its first half and holds for the second, so that the
+          /// damped motion settles onto the static equilibrium before the step ends.
+  DampedDynamic,
+};
+
 /// Isotropic leaflet law for CalculiX, which has no anisotropic hyperelasticity.
 enum class CalculixLeafletLaw
 {
@@ -179,6 +194,16 @@ struct DeckOptions
   /// nonlinear SPRINGA of stiffness E A / L once taut, ValveClosure's own chordae model. Off
   /// (default): native chordae are B31 beams, which also carry bending.
   bool CalculixChordaeCables = false;
+  /// Static or damped dynamic CalculiX steps.
+  CalculixStepProcedure CalculixProcedure = CalculixStepProcedure::Automatic;
+  /// Mass-proportional damping alpha (1/s) of the damped dynamic CalculiX steps: a numerical
+  /// device, not blood (the steps' unit time is a pseudo-time). A leaflet mode of stiffness k
+  /// per node mass m settles in about alpha m / k. Measured on the normal sample with its
+  /// AutoSize ring (ccx 2.20): at 1e6 the damping still carries more than the whole pressure
+  /// at the end of the step; at 1e3 the pressure ramp shrinks to 2e-5 increments by 70 %;
+  /// at 1e4 the deck reaches 120 mmHg, the damping carrying 0.003 % of the pressure resultant
+  /// at the end (largest speed 0.06 mm/s). Assumption otherwise.
+  double CalculixMassDamping = 1e4;
 };
 }
 

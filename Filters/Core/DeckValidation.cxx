@@ -103,6 +103,7 @@ void CheckOptions(Problems& problems, const DeckOptions& o)
   CheckPositive(problems, "implicit minimum increment (s)", o.ImplicitMinimumIncrement);
   CheckPositive(problems, "implicit maximum increment (s)", o.ImplicitMaximumIncrement);
   CheckPositive(problems, "CalculiX pressure fraction", o.CalculixPressureFraction);
+  CheckPositive(problems, "CalculiX mass damping (1/s)", o.CalculixMassDamping);
   if (o.OutputIntervals < 1)
   {
     problems.push_back("output intervals must be at least 1, got " +

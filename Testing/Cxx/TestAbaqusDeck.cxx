@@ -449,6 +449,63 @@ void TestRepairSteps()
   ExpectRefused(bad, DeckOptions(), "node 9 has a non-zero AnnulusDisplacement but is in no ANNULUS node set");
 }
 
+std::size_t Count(const std::string& text, const std::string& needle)
+{
+  std::size_t count = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+  {
+    ++count;
+  }
+  return count;
+}
+
+/// CalculiX steps: damped dynamics for a deck with a ring (Automatic), static otherwise, and
+/// either one when asked for.
+void TestCalculixStepProcedures()
+{
+  FEModel ringed = mitraltest::TinyValve();
+  ringed.AnnulusDisplacement.assign(10, Point3::Zero());
+  ringed.AnnulusDisplacement[3] = Point3(-0.5, 0.25, 0);
+  DeckOptions options;
+  options.Dialect = DeckDialect::CalculiX;
+
+  const std::string dynamic = Deck(ringed, options);
+  CHECK(
+    Count(dynamic, "*STEP, NLGEOM, INC=1000, AMPLITUDE=RAMP\n*DYNAMIC\n0.01, 1., 1.e-06, 0.05\n") ==
+    3); // the tiny valve's suture, the ring, then the pressure
+  CHECK(Count(dynamic, "*STATIC") == 0);
+  // Every material with a density is damped, and the steps write the velocities.
+  CHECK(Count(dynamic, "*DENSITY\n") >= 2);
+  CHECK(Count(dynamic, "*DAMPING, ALPHA=10000.\n") == Count(dynamic, "*DENSITY\n"));
+  CHECK(Count(dynamic, "\nU, RF, V\n") == 3);
+  // The pressure rises over half its step and is held for the other half.
+  const std::size_t amplitude = dynamic.find("*AMPLITUDE, NAME=SYSTOLE\n0., 0., 0.5, 1., 1., 1.\n");
+  CHECK(amplitude != std::string::npos && amplitude < dynamic.find("*STEP"));
+  CHECK(dynamic.find("*DLOAD, AMPLITUDE=SYSTOLE\nLEAFLETS, P, -0.01599864\n") >
+        dynamic.rfind("*STEP"));
+
+  options.CalculixProcedure = CalculixStepProcedure::Static;
+  const std::string still = Deck(ringed, options);
+  CHECK(Count(still, "*STEP, NLGEOM, INC=1000\n*STATIC\n") == 3);
+  CHECK(Count(still, "*DYNAMIC") + Count(still, "*DAMPING") + Count(still, "*AMPLITUDE") == 0);
+  CHECK(still.find("*DLOAD\nLEAFLETS, P, -0.01599864\n") != std::string::npos);
+
+  // Without a ring Automatic is static; DampedDynamic makes the suture and pressure steps
+  // dynamic.
+  options.CalculixProcedure = CalculixStepProcedure::Automatic;
+  const std::string intact = Deck(mitraltest::TinyValve(), options);
+  CHECK(Count(intact, "*STATIC") == 2 && Count(intact, "*DYNAMIC") == 0);
+  options.CalculixProcedure = CalculixStepProcedure::DampedDynamic;
+  options.CalculixMassDamping = 2500.0;
+  const std::string damped = Deck(mitraltest::TinyValve(), options);
+  CHECK(Count(damped, "*DYNAMIC") == 2 && Count(damped, "*STATIC") == 0);
+  CHECK(Count(damped, "*DAMPING, ALPHA=2500.\n") == Count(damped, "*DENSITY\n"));
+
+  options.CalculixMassDamping = 0.0;
+  ExpectRefused(ringed, options, "CalculiX mass damping (1/s) must be positive, got 0.");
+  std::printf("CalculiX steps: damped dynamic with a ring, static without, as asked otherwise\n");
+}
+
 void TestAtomicWrite()
 {
   char pattern[] = "/tmp/mitralkit-deck-XXXXXX";
@@ -708,6 +765,7 @@ int main(int argc, char* argv[])
   TestSectionPlan();
   TestBadInput();
   TestRepairSteps();
+  TestCalculixStepProcedures();
   TestAtomicWrite();
   TestCableChordae();
   TestBeamAxisOnlyForBeams();

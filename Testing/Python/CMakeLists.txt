@@ -219,8 +219,9 @@ foreach(case normal_valve dilated_annulus p2_prolapse)
 endforeach()
 # Repairs beyond resection on the normal valve: the A2-P2 stitch (its own step, the stitched
 # nodes driven together and then held, before the pressure), a flail P2 (its chordae cut), P2
-# neochordae (tension-only cables) and the scallops separated by clefts.
-foreach(repair edge_to_edge rupture_p2 neochordae_p2 clefts)
+# neochordae (tension-only cables), the scallops separated by clefts and an annuloplasty ring
+# (damped dynamic steps: the damping must have settled, carrying < 1 % of the load, at the end).
+foreach(repair edge_to_edge rupture_p2 neochordae_p2 clefts ring)
   list(APPEND sample_decks "${decks}/normal_valve_${repair}.inp")
   add_test(NAME ccx.normal_valve_${repair}
     COMMAND /usr/bin/python3 "${here}/run_ccx_check.py" "${decks}/normal_valve_${repair}.inp" --ccx "${CCX}" --timeout 900)

@@ -1,7 +1,8 @@
 """Writes the CalculiX decks the ccx tests solve: the three sample valves, intact and after a
 P2 quadrangular resection, leaflet + chordae, with the default writer properties (the intact
 dilated valve at half the peak pressure, see below), and the normal valve with the default
-A2-P2 edge-to-edge stitch and with its P2 chordae cut.
+A2-P2 edge-to-edge stitch, with its P2 chordae cut, with P2 neochordae, with scallop clefts
+and with an annuloplasty ring.
 
     pvpython WriteSampleDecks.py OUTPUT_DIR
 """
@@ -42,8 +43,12 @@ def main():
     # And the posterior scallops separated by clefts to half the leaflet height (ScallopClefts).
     SaveData(os.path.join(out, "normal_valve_clefts.inp"),
              proxy=ScallopClefts(Input=valve, CleftDepth=0.5), Dialect="CalculiX")
+    # And a complete saddle annuloplasty ring, sized by the valve (AutoSize): its deck's steps
+    # are damped dynamics (CalculixProcedure Automatic).
+    SaveData(os.path.join(out, "normal_valve_ring.inp"), proxy=Annuloplasty(Input=valve),
+             Dialect="CalculiX")
     print("wrote the CalculiX decks of normal_valve with an edge-to-edge stitch, a flail P2, P2 "
-          "neochordae and scallop clefts")
+          "neochordae, scallop clefts and an annuloplasty ring")
 
 
 mitraltest.run(main)

@@ -9,7 +9,9 @@ hold finite displacements for every step; every suture pair (a CUT_EDGE_1 node a
 CUT_EDGE_2 node whose prescribed target coincides with its own) must be closed to a gap below
 1e-3 mm at the end of the suture step and still at the end of the analysis; and the last step
 must end at the total time of all *STATIC steps, i.e. the pressure step reached the full load
-the deck asks for (reported in MPa and mmHg). Prints PASSED on success.
+the deck asks for (reported in MPa and mmHg). When the steps are damped dynamic, the damping
+forces alpha m v at the end must carry less than 1 % of the pressure resultant: the motion has
+settled onto the static equilibrium. Prints PASSED on success.
 """
 import argparse
 import math
@@ -23,6 +25,7 @@ import time
 
 MMHG = 1.33322e-4  # MPa
 GAP_LIMIT = 1e-3  # mm
+SETTLED_SHARE = 0.01  # of the pressure resultant, the damping's at the end of a dynamic step
 
 
 def data_lines(lines, start):
@@ -71,8 +74,9 @@ def read_deck(path):
             stiffness[name] = (int(rows[0][0]), float(rows[1][0]))
         elif keyword == "*STEP":
             steps.append({"period": None, "prescribed": {}, "pressure": None})
-        elif keyword == "*STATIC" and steps:
+        elif keyword in ("*STATIC", "*DYNAMIC") and steps:
             steps[-1]["period"] = float(rows[0][1]) if rows and len(rows[0]) > 1 else 1.0
+            steps[-1]["dynamic"] = keyword == "*DYNAMIC"
         elif keyword == "*BOUNDARY" and steps:
             for row in rows:
                 if row[0].isdigit() and len(row) == 4:
@@ -86,6 +90,54 @@ def read_deck(path):
     # Nodes on no element (a neochord cable's interior) are held and left out of the .frd.
     nodes = {n: p for n, p in nodes.items() if n in used}
     return nodes, sets, steps, pressure, grounded, shells
+
+
+def read_inertia(path):
+    """(density, mass-proportional damping alpha or 0, shell thickness) of a deck: the first
+    *DENSITY, *DAMPING ALPHA and *SHELL SECTION thickness."""
+    density = alpha = thickness = 0.0
+    with open(path) as f:
+        lines = f.read().splitlines()
+    for i, line in enumerate(lines):
+        upper = line.upper().replace(" ", "")
+        if upper.startswith("*DENSITY") and not density:
+            density = float(lines[i + 1].split(",")[0])
+        elif upper.startswith("*DAMPING") and not alpha:
+            alpha = float(re.search(r"ALPHA=([-+0-9.eE]+)", upper).group(1))
+        elif upper.startswith("*SHELLSECTION") and not thickness:
+            thickness = float(lines[i + 1].split(",")[0])
+    return density, alpha, thickness
+
+
+def pressure_resultant(shells, position, pressure):
+    """The pressure's resultant (N) on the shells at the given node positions."""
+    load = [0.0, 0.0, 0.0]
+    for corners in shells:
+        points = [position(n) for n in corners]
+        for a, b in zip(points, points[1:] + points[:1]):
+            cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+            for k in range(3):
+                load[k] += 0.5 * pressure * cross[k]
+    return load
+
+
+def damping_share(shells, position, pressure, velocities, density, alpha, thickness):
+    """How much of the pressure the damping still carries at the end of a damped dynamic step:
+    the sum over leaflet nodes of |alpha m v| (masses lumped from the shells' areas) over the
+    pressure resultant; and the largest speed (mm/s)."""
+    mass = {}
+    for corners in shells:
+        points = [position(n) for n in corners]
+        cross = [0.0, 0.0, 0.0]
+        for a, b in zip(points, points[1:] + points[:1]):
+            c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+            for k in range(3):
+                cross[k] += 0.5 * c[k]
+        for n in corners:
+            mass[n] = mass.get(n, 0.0) + density * thickness * math.hypot(*cross) / len(corners)
+    damping = sum(alpha * m * math.hypot(*velocities[n]) for n, m in mass.items())
+    load = math.hypot(*pressure_resultant(shells, position, pressure))
+    return damping / max(load, 1e-300), max(math.hypot(*velocities[n]) for n in mass)
 
 
 def read_results(path, name):
@@ -153,6 +205,7 @@ def main():
         assert "Job finished" in log, "ccx did not finish: " + "; ".join(errors or log[-800:].splitlines())
         assert run.returncode == 0, f"ccx exit code {run.returncode}"
         blocks = read_results(os.path.join(work, "job.frd"), "DISP")
+        velocities = read_results(os.path.join(work, "job.frd"), "VELO")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -167,21 +220,24 @@ def main():
     assert last_step == len(steps), f"results end in step {last_step} of {len(steps)}"
     assert abs(last_time - expected_time) < 1e-6 * expected_time, \
         f"the analysis stopped at total time {last_time} of {expected_time}"
-    print(f"{len(steps)} static steps completed; largest displacement {biggest:.4g} mm")
+    kind = "damped dynamic" if steps[-1].get("dynamic") else "static"
+    print(f"{len(steps)} {kind} steps completed; largest displacement {biggest:.4g} mm")
     if pressure is not None:
         print(f"pressure step reached its full load {pressure:.6g} MPa = {pressure / MMHG:.4g} mmHg")
 
+    def position(n):
+        return [nodes[n][k] + last[n][k] for k in range(3)]
+    if steps[-1].get("dynamic") and pressure:
+        # Settled: at the end of the hold the damping forces alpha m v are a sliver of the load.
+        assert velocities and velocities[-1][0] == len(steps), "no velocities for the last step"
+        share, fastest = damping_share(shells, position, pressure, velocities[-1][2],
+                                       *read_inertia(args.deck))
+        print(f"damping carries {100 * share:.2g} % of the pressure resultant at the end "
+              f"(largest speed {fastest:.3g} mm/s)")
+        assert share < SETTLED_SHARE, "the damped motion has not settled onto the equilibrium"
     if grounded and pressure:
         # The follower pressure's resultant on the deformed leaflets against the springs' pull.
-        def position(n):
-            return [nodes[n][k] + last[n][k] for k in range(3)]
-        load = [0.0, 0.0, 0.0]
-        for corners in shells:
-            points = [position(n) for n in corners]
-            for a, b in zip(points, points[1:] + points[:1]):
-                cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-                for k in range(3):
-                    load[k] += 0.5 * pressure * cross[k]
+        load = pressure_resultant(shells, position, pressure)
         spring = [0.0, 0.0, 0.0]
         for node, dof, k in grounded:
             spring[dof - 1] += k * last[node][dof - 1]
