@@ -186,8 +186,9 @@
           mass-proportional damping (CalculixMassDamping), which carry the leaflets through
           buckles; the pressure rises over the first half of its step and is held for the
           second, so the motion settles onto the static equilibrium, and the .frd also holds
-          the velocities. Automatic (default): DampedDynamic for a deck with an annuloplasty
-          ring (a static step cannot pass the buckling the ring causes), Static otherwise.
+          the velocities. Automatic (default): for a deck with an annuloplasty ring, the ring
+          step and the pressure step damped dynamic (a static step cannot pass the buckling the
+          ring causes) and any repair step before the ring static; Static otherwise.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="CalculixMassDamping" command="SetCalculixMassDamping" number_of_elements="1" default_values="10000">

@@ -319,17 +319,30 @@ std::vector<int> WriteCables(std::ostream& out,
 /// The amplitude of a damped dynamic pressure step: full at half the step, then held.
 const char* const SystoleAmplitude = "SYSTOLE";
 
-/// Whether the steps are damped dynamics (DeckOptions::CalculixProcedure).
-bool DampedDynamicSteps(const DeckPlan& plan, const DeckOptions& o)
+/// The first damped dynamic step (DeckOptions::CalculixProcedure), counting the repair steps
+/// from 0 and the pressure step last; past the pressure step when every step is static. Automatic:
+/// the annuloplasty step and the pressure step after it; the repairs before the ring (suture,
+/// plication, stitch), which a static step passes, stay static.
+std::size_t FirstDynamicStep(const DeckPlan& plan, const DeckOptions& o)
 {
-  if (o.CalculixProcedure != CalculixStepProcedure::Automatic)
+  const std::size_t none = plan.RepairSteps.size() + 1;
+  switch (o.CalculixProcedure)
   {
-    return o.CalculixProcedure == CalculixStepProcedure::DampedDynamic;
+    case CalculixStepProcedure::Static:
+      return none;
+    case CalculixStepProcedure::DampedDynamic:
+      return 0;
+    case CalculixStepProcedure::Automatic:
+      break;
   }
-  return std::any_of(plan.RepairSteps.begin(),
-                     plan.RepairSteps.end(),
-                     [](const RepairStep& step)
-                     { return std::string(step.Kind->Step) == "ANNULOPLASTY"; });
+  for (std::size_t k = 0; k < plan.RepairSteps.size(); ++k)
+  {
+    if (std::string(plan.RepairSteps[k].Kind->Step) == "ANNULOPLASTY")
+    {
+      return k;
+    }
+  }
+  return none;
 }
 
 /// An NLGEOM step of unit time, static or damped dynamic: loads ramp linearly over it
@@ -398,9 +411,13 @@ void WriteCalculixBody(std::ostream& out,
                        const DeckPlan& plan,
                        const DeckOptions& o)
 {
-  const bool dynamic = DampedDynamicSteps(plan, o);
+  const std::size_t firstDynamic = FirstDynamicStep(plan, o);
+  const bool dynamic = firstDynamic <= plan.RepairSteps.size(); // the pressure step at least
   out << "** CalculiX 2.20 has no Fung law, no anisotropic hyperelasticity and no general\n"
-      << "** contact: isotropic leaflets, no contact, " << (dynamic ? "damped dynamic" : "static")
+      << "** contact: isotropic leaflets, no contact, "
+      << (firstDynamic == 0 ? "damped dynamic"
+          : dynamic         ? "static, then damped dynamic"
+                            : "static")
       << " NLGEOM steps.\n";
   WriteSectionsAndMaterials(out, model, plan, o, dynamic);
   const DeckCables cables = PlanCables(model, plan, o);
@@ -430,15 +447,16 @@ void WriteCalculixBody(std::ostream& out,
         << Numbers({ 0, 0, 0.5, 1, 1, 1 }) << "\n";
   }
   // Each repair in a step of its own (linear ramp) at zero pressure; the earlier ones are held.
+  // A dynamic step after a static one starts from the static equilibrium, at rest.
   for (std::size_t k = 0; k < plan.RepairSteps.size(); ++k)
   {
     const RepairStep& step = plan.RepairSteps[k];
     out << "** " << step.Kind->Step << " step (linear ramp). " << step.Kind->Applied << "\n";
-    WriteStep(out, dynamic, 0.1, 0.25);
+    WriteStep(out, k >= firstDynamic, 0.1, 0.25);
     WriteHeldRepairs(out, model, plan, k);
     out << "*BOUNDARY\n";
     WriteRepairBoundary(out, model, step);
-    WriteOutput(out, k == 0, printFreeEdge, dynamic);
+    WriteOutput(out, k == 0, printFreeEdge, k >= firstDynamic);
   }
   const double pressure = o.CalculixPressureFraction * o.PeakSystolicPressure;
   out << "** Pressure step: " << (dynamic ? "ramp over half the step, then held, " : "linear ramp ")

@@ -40,15 +40,17 @@ enum class StepProcedure
 /// How the CalculiX steps are solved.
 enum class CalculixStepProcedure
 {
-  /// DampedDynamic for a deck that carries an annuloplasty ring, Static otherwise: the ring
-  /// pulls the annulus in against leaflets that buckle, a bifurcation a static step cannot
-  /// pass (ccx stops at 74 % of the ring step on the normal sample).
+  /// For a deck that carries an annuloplasty ring, its ring step and the pressure step after it
+  /// damped dynamic (the repairs before it, which a static step passes, static); Static
+  /// otherwise. The ring pulls the annulus in against leaflets that buckle, a bifurcation a
+  /// static step cannot pass (ccx stops at 74 % of the ring step on the normal sample).
   Automatic,
-  Static, ///< *STATIC NLGEOM steps, each load ramped over the unit step time
-          /// *DYNAMIC NLGEOM steps of unit (pseudo-)time with mass-proportional damping
-          /// (CalculixMassDamping): the damping and the mass carry a leaflet through a buckle, and
-          /// the pressure step ramps over its first half and holds for the second, so that the
-          /// damped motion settles onto the static equilibrium before the step ends.
+  /// Every step *STATIC NLGEOM, each load ramped over the unit step time.
+  Static,
+  /// Every step *DYNAMIC NLGEOM of unit (pseudo-)time with mass-proportional damping
+  /// (CalculixMassDamping): the damping and the mass carry a leaflet through a buckle, and the
+  /// pressure step ramps over its first half and holds for the second, so that the damped
+  /// motion settles onto the static equilibrium before the step ends.
   DampedDynamic,
 };
 

@@ -459,8 +459,8 @@ std::size_t Count(const std::string& text, const std::string& needle)
   return count;
 }
 
-/// CalculiX steps: damped dynamics for a deck with a ring (Automatic), static otherwise, and
-/// either one when asked for.
+/// CalculiX steps: damped dynamics from the ring on for a deck with a ring (Automatic), static
+/// otherwise, and either one throughout when asked for.
 void TestCalculixStepProcedures()
 {
   FEModel ringed = mitraltest::TinyValve();
@@ -472,12 +472,13 @@ void TestCalculixStepProcedures()
   const std::string dynamic = Deck(ringed, options);
   CHECK(
     Count(dynamic, "*STEP, NLGEOM, INC=1000, AMPLITUDE=RAMP\n*DYNAMIC\n0.01, 1., 1.e-06, 0.05\n") ==
-    3); // the tiny valve's suture, the ring, then the pressure
-  CHECK(Count(dynamic, "*STATIC") == 0);
+    2); // the ring, then the pressure
+  // The tiny valve's suture before the ring stays static.
+  CHECK(Count(dynamic, "*STATIC") == 1 && dynamic.find("*STATIC") < dynamic.find("*DYNAMIC"));
   // Every material with a density is damped, and the steps write the velocities.
   CHECK(Count(dynamic, "*DENSITY\n") >= 2);
   CHECK(Count(dynamic, "*DAMPING, ALPHA=10000.\n") == Count(dynamic, "*DENSITY\n"));
-  CHECK(Count(dynamic, "\nU, RF, V\n") == 3);
+  CHECK(Count(dynamic, "\nU, RF, V\n") == 2);
   // The pressure rises over half its step and is held for the other half.
   const std::size_t amplitude = dynamic.find("*AMPLITUDE, NAME=SYSTOLE\n0., 0., 0.5, 1., 1., 1.\n");
   CHECK(amplitude != std::string::npos && amplitude < dynamic.find("*STEP"));
