@@ -365,11 +365,14 @@ void WriteStep(std::ostream& out, bool dynamic, double initial, double maximum)
 
 /// Results on the original shells and chordae (.frd); the free edge's displacements also go
 /// to the .dat, which lets a reader of the .frd be checked against ccx's own print.
-/// Damped dynamic steps also write the velocities, which say how far the motion settled.
-void WriteOutput(std::ostream& out, bool first, bool printFreeEdge, bool dynamic)
+/// Damped dynamic steps also write the velocities, which say how far the motion settled; in a
+/// deck with any, the first step also writes the energies (ENER): ccx 2.20 stops a nonlinear
+/// dynamic step after a static one unless energy output was selected in the first step.
+void WriteOutput(std::ostream& out, bool first, bool printFreeEdge, bool dynamic, bool anyDynamic)
 {
   out << "*NODE FILE" << (first ? ", OUTPUT=2D, FREQUENCY=1000" : "") << "\nU, RF"
-      << (dynamic ? ", V" : "") << "\n*EL FILE\nS, E\n";
+      << (dynamic ? ", V" : "") << "\n*EL FILE\nS, E" << (first && anyDynamic ? ", ENER" : "")
+      << "\n";
   if (printFreeEdge)
   {
     out << "*NODE PRINT, NSET=FREE_EDGE" << (first ? ", FREQUENCY=1000" : "") << "\nU\n";
@@ -456,7 +459,7 @@ void WriteCalculixBody(std::ostream& out,
     WriteHeldRepairs(out, model, plan, k);
     out << "*BOUNDARY\n";
     WriteRepairBoundary(out, model, step);
-    WriteOutput(out, k == 0, printFreeEdge, k >= firstDynamic);
+    WriteOutput(out, k == 0, printFreeEdge, k >= firstDynamic, dynamic);
   }
   const double pressure = o.CalculixPressureFraction * o.PeakSystolicPressure;
   out << "** Pressure step: " << (dynamic ? "ramp over half the step, then held, " : "linear ramp ")
@@ -472,7 +475,7 @@ void WriteCalculixBody(std::ostream& out,
         << "*DLOAD" << (dynamic ? std::string(", AMPLITUDE=") + SystoleAmplitude : "") << "\n"
         << LeafletSetName << ", P, " << Number(-pressure) << "\n";
   }
-  WriteOutput(out, plan.RepairSteps.empty(), printFreeEdge, dynamic);
+  WriteOutput(out, plan.RepairSteps.empty(), printFreeEdge, dynamic, dynamic);
 }
 }
 }

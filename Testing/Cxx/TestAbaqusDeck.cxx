@@ -475,6 +475,9 @@ void TestCalculixStepProcedures()
     2); // the ring, then the pressure
   // The tiny valve's suture before the ring stays static.
   CHECK(Count(dynamic, "*STATIC") == 1 && dynamic.find("*STATIC") < dynamic.find("*DYNAMIC"));
+  // ccx needs energy output in the first step to follow a static step with a dynamic one.
+  CHECK(Count(dynamic, "*EL FILE\nS, E, ENER\n") == 1 &&
+        dynamic.find("*EL FILE\nS, E, ENER\n") < dynamic.find("*DYNAMIC"));
   // Every material with a density is damped, and the steps write the velocities.
   CHECK(Count(dynamic, "*DENSITY\n") >= 2);
   CHECK(Count(dynamic, "*DAMPING, ALPHA=10000.\n") == Count(dynamic, "*DENSITY\n"));
@@ -488,7 +491,9 @@ void TestCalculixStepProcedures()
   options.CalculixProcedure = CalculixStepProcedure::Static;
   const std::string still = Deck(ringed, options);
   CHECK(Count(still, "*STEP, NLGEOM, INC=1000\n*STATIC\n") == 3);
-  CHECK(Count(still, "*DYNAMIC") + Count(still, "*DAMPING") + Count(still, "*AMPLITUDE") == 0);
+  CHECK(Count(still, "*DYNAMIC") + Count(still, "*DAMPING") + Count(still, "*AMPLITUDE") +
+          Count(still, "ENER") ==
+        0);
   CHECK(still.find("*DLOAD\nLEAFLETS, P, -0.01599864\n") != std::string::npos);
 
   // Without a ring Automatic is static; DampedDynamic makes the suture and pressure steps

@@ -220,7 +220,9 @@ def main():
     assert last_step == len(steps), f"results end in step {last_step} of {len(steps)}"
     assert abs(last_time - expected_time) < 1e-6 * expected_time, \
         f"the analysis stopped at total time {last_time} of {expected_time}"
-    kind = "damped dynamic" if steps[-1].get("dynamic") else "static"
+    dynamic = sum(1 for step in steps if step.get("dynamic"))
+    kind = "static" if not dynamic else "damped dynamic" if dynamic == len(steps) else \
+        f"({len(steps) - dynamic} static, then {dynamic} damped dynamic)"
     print(f"{len(steps)} {kind} steps completed; largest displacement {biggest:.4g} mm")
     if pressure is not None:
         print(f"pressure step reached its full load {pressure:.6g} MPa = {pressure / MMHG:.4g} mmHg")
