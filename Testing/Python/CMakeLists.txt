@@ -224,11 +224,14 @@ endforeach()
 foreach(repair edge_to_edge rupture_p2 neochordae_p2 clefts ring)
   list(APPEND sample_decks "${decks}/normal_valve_${repair}.inp")
   add_test(NAME ccx.normal_valve_${repair}
-    COMMAND /usr/bin/python3 "${here}/run_ccx_check.py" "${decks}/normal_valve_${repair}.inp" --ccx "${CCX}" --timeout 900)
+    COMMAND /usr/bin/python3 "${here}/run_ccx_check.py" "${decks}/normal_valve_${repair}.inp" --ccx "${CCX}" --timeout 1800)
   set_tests_properties(ccx.normal_valve_${repair} PROPERTIES
-    FIXTURES_REQUIRED sample_decks TIMEOUT 960 PASS_REGULAR_EXPRESSION "PASSED" LABELS ccx)
+    FIXTURES_REQUIRED sample_decks TIMEOUT 1860 PASS_REGULAR_EXPRESSION "PASSED" LABELS ccx)
   mitral_requires(ccx.normal_valve_${repair} ccx)
 endforeach()
+# The ring deck is the longest ccx run (455 s alone on 2 threads, 736 s beside the other tests):
+# started first, it no longer finishes alone at the end of the run.
+set_tests_properties(ccx.normal_valve_ring PROPERTIES COST 1000)
 mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
 # ValveClosure beside ccx on the normal sample's own deck at 120 mmHg, meshed in quads (Yeoh,
 # traced chordae as cables in both, no contact): both reach the pressure, the leaflets lie within
