@@ -229,8 +229,8 @@ foreach(repair edge_to_edge rupture_p2 neochordae_p2 clefts ring)
     FIXTURES_REQUIRED sample_decks TIMEOUT 1860 PASS_REGULAR_EXPRESSION "PASSED" LABELS ccx)
   mitral_requires(ccx.normal_valve_${repair} ccx)
 endforeach()
-# The ring deck is the longest ccx run (455 s alone on 2 threads, 736 s beside the other tests):
-# started first, it no longer finishes alone at the end of the run.
+# The ring deck is the longest ccx run (455 s alone on 2 threads, 736-930 s beside the other
+# tests in a clean-clone run): started first.
 set_tests_properties(ccx.normal_valve_ring PROPERTIES COST 1000)
 mitral_writes_decks(ccx.WriteSampleDecks ${sample_decks})
 # ValveClosure beside ccx on the normal sample's own deck at 120 mmHg, meshed in quads (Yeoh,
