@@ -39,13 +39,15 @@ def data_lines(lines, start):
 
 
 def read_deck(path):
-    """Nodes, node sets, steps (each its period, prescribed suture displacements and the
-    pressure its *DLOAD applies, None without one), the peak pressure, grounded springs and
-    shells."""
+    """Nodes, node sets, steps (each its period, whether it is dynamic, prescribed suture
+    displacements and the pressure its *DLOAD applies, None without one), the peak pressure,
+    grounded springs, shells and the inertia: the first *DENSITY, *DAMPING ALPHA (0 without
+    one) and *SHELL SECTION thickness."""
     with open(path) as f:
         lines = f.read().splitlines()
     nodes, sets, steps, pressure = {}, {}, [], None
     springs, stiffness, spring_set, shells = {}, {}, None, []
+    inertia = {"density": 0.0, "alpha": 0.0, "thickness": 0.0}
     used = set()
     i = 0
     while i < len(lines):
@@ -72,6 +74,12 @@ def read_deck(path):
         elif keyword == "*SPRING" and "NONLINEAR" not in params:  # not the neochord cables
             name = re.search(r"ELSET=([A-Z0-9_]+)", params).group(1)
             stiffness[name] = (int(rows[0][0]), float(rows[1][0]))
+        elif keyword == "*DENSITY" and not inertia["density"]:
+            inertia["density"] = float(rows[0][0])
+        elif keyword == "*DAMPING" and not inertia["alpha"]:
+            inertia["alpha"] = float(re.search(r"ALPHA=([-+0-9.EeDd]+)", params).group(1))
+        elif keyword == "*SHELL SECTION" and not inertia["thickness"]:
+            inertia["thickness"] = float(rows[0][0])
         elif keyword == "*STEP":
             steps.append({"period": None, "prescribed": {}, "pressure": None})
         elif keyword in ("*STATIC", "*DYNAMIC") and steps:
@@ -89,53 +97,39 @@ def read_deck(path):
                 for name, ids in springs.items() for node in ids]
     # Nodes on no element (a neochord cable's interior) are held and left out of the .frd.
     nodes = {n: p for n, p in nodes.items() if n in used}
-    return nodes, sets, steps, pressure, grounded, shells
+    return nodes, sets, steps, pressure, grounded, shells, inertia
 
 
-def read_inertia(path):
-    """(density, mass-proportional damping alpha or 0, shell thickness) of a deck: the first
-    *DENSITY, *DAMPING ALPHA and *SHELL SECTION thickness."""
-    density = alpha = thickness = 0.0
-    with open(path) as f:
-        lines = f.read().splitlines()
-    for i, line in enumerate(lines):
-        upper = line.upper().replace(" ", "")
-        if upper.startswith("*DENSITY") and not density:
-            density = float(lines[i + 1].split(",")[0])
-        elif upper.startswith("*DAMPING") and not alpha:
-            alpha = float(re.search(r"ALPHA=([-+0-9.eE]+)", upper).group(1))
-        elif upper.startswith("*SHELLSECTION") and not thickness:
-            thickness = float(lines[i + 1].split(",")[0])
-    return density, alpha, thickness
+def area_vector(points):
+    """Half the sum of the edge cross products of a polygon: its area times its unit normal."""
+    area = [0.0, 0.0, 0.0]
+    for a, b in zip(points, points[1:] + points[:1]):
+        cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+        for k in range(3):
+            area[k] += 0.5 * cross[k]
+    return area
 
 
 def pressure_resultant(shells, position, pressure):
     """The pressure's resultant (N) on the shells at the given node positions."""
     load = [0.0, 0.0, 0.0]
     for corners in shells:
-        points = [position(n) for n in corners]
-        for a, b in zip(points, points[1:] + points[:1]):
-            cross = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-            for k in range(3):
-                load[k] += 0.5 * pressure * cross[k]
+        area = area_vector([position(n) for n in corners])
+        for k in range(3):
+            load[k] += pressure * area[k]
     return load
 
 
-def damping_share(shells, position, pressure, velocities, density, alpha, thickness):
+def damping_share(shells, position, pressure, velocities, inertia):
     """How much of the pressure the damping still carries at the end of a damped dynamic step:
     the sum over leaflet nodes of |alpha m v| (masses lumped from the shells' areas) over the
     pressure resultant; and the largest speed (mm/s)."""
     mass = {}
     for corners in shells:
-        points = [position(n) for n in corners]
-        cross = [0.0, 0.0, 0.0]
-        for a, b in zip(points, points[1:] + points[:1]):
-            c = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-            for k in range(3):
-                cross[k] += 0.5 * c[k]
+        area = math.hypot(*area_vector([position(n) for n in corners]))
         for n in corners:
-            mass[n] = mass.get(n, 0.0) + density * thickness * math.hypot(*cross) / len(corners)
-    damping = sum(alpha * m * math.hypot(*velocities[n]) for n, m in mass.items())
+            mass[n] = mass.get(n, 0.0) + inertia["density"] * inertia["thickness"] * area / len(corners)
+    damping = sum(inertia["alpha"] * m * math.hypot(*velocities[n]) for n, m in mass.items())
     load = math.hypot(*pressure_resultant(shells, position, pressure))
     return damping / max(load, 1e-300), max(math.hypot(*velocities[n]) for n in mass)
 
@@ -187,7 +181,8 @@ def main():
     parser.add_argument("--ccx", default="/usr/bin/ccx")
     parser.add_argument("--timeout", type=float, default=600.0)
     args = parser.parse_args()
-    nodes, sets, steps, pressure, grounded, shells = read_deck(args.deck)
+    nodes, sets, steps, pressure, grounded, shells, inertia = read_deck(args.deck)
+    settling = bool(steps) and steps[-1].get("dynamic") and pressure
     assert steps, "the deck has no *STEP"
     work = tempfile.mkdtemp(prefix="mitralkit-ccx-")
     try:
@@ -205,7 +200,7 @@ def main():
         assert "Job finished" in log, "ccx did not finish: " + "; ".join(errors or log[-800:].splitlines())
         assert run.returncode == 0, f"ccx exit code {run.returncode}"
         blocks = read_results(os.path.join(work, "job.frd"), "DISP")
-        velocities = read_results(os.path.join(work, "job.frd"), "VELO")
+        velocities = read_results(os.path.join(work, "job.frd"), "VELO") if settling else []
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -229,11 +224,10 @@ def main():
 
     def position(n):
         return [nodes[n][k] + last[n][k] for k in range(3)]
-    if steps[-1].get("dynamic") and pressure:
+    if settling:
         # Settled: at the end of the hold the damping forces alpha m v are a sliver of the load.
         assert velocities and velocities[-1][0] == len(steps), "no velocities for the last step"
-        share, fastest = damping_share(shells, position, pressure, velocities[-1][2],
-                                       *read_inertia(args.deck))
+        share, fastest = damping_share(shells, position, pressure, velocities[-1][2], inertia)
         print(f"damping carries {100 * share:.2g} % of the pressure resultant at the end "
               f"(largest speed {fastest:.3g} mm/s)")
         assert share < SETTLED_SHARE, "the damped motion has not settled onto the equilibrium"
