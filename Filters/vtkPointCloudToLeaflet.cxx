@@ -189,6 +189,7 @@ int vtkPointCloudToLeaflet::RequestData(vtkInformation*,
     mitral::SetFieldValue(fieldData, "ColumnJumpRatio", shape.JumpRatio);
   }
   mitral::SetFieldValue(fieldData, "TraceResidual", leaflet.TraceResidual);
+  mitral::SetFieldValue(fieldData, "TraceNoise", leaflet.TraceNoise.Noise);
   mitral::SetFieldValue(fieldData, "AnnulusPerimeter", measures.AnnulusPerimeter);
   mitral::SetFieldValue(fieldData, "FreeEdgePerimeter", measures.FreeEdgePerimeter);
   mitral::SetFieldValue(fieldData, "LeafletArea", measures.Area);

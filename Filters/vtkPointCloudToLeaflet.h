@@ -14,11 +14,12 @@
  * CrossFiberDirection (radial); field data ValveFrame (16 values, row-major 4 × 4, input →
  * valve coordinates), CommissureAngles (2, degrees in the valve frame, anterolateral first),
  * AnteriorArcDegrees, InferredColumns/InferredRows/ColumnJumpRatio (Auto column count only),
- * TraceResidual (mm), AnnulusPerimeter, FreeEdgePerimeter (mm),
+ * TraceResidual (mm), TraceNoise (mm), AnnulusPerimeter, FreeEdgePerimeter (mm),
  * LeafletArea (mm²), MinimumAngle (degrees) and MaximumAspectRatio.
  *
  * The surface is a tensor-product C² cubic spline interpolation (radial splines per column,
- * then periodic circumferential splines per row, chord-length parameters), optionally of a
+ * then periodic circumferential splines per row; chord-length parameters down the columns,
+ * centripetal ones around the rows), optionally of a
  * smoothed cloud; the frame and commissures come from the data. See mitral::BuildLeaflet.
  */
 #ifndef vtkPointCloudToLeaflet_h

@@ -15,7 +15,7 @@
         carries the node sets NSET_ANNULUS and NSET_FREE_EDGE, the element sets ELSET_ANTERIOR,
         ELSET_POSTERIOR and ELSET_A1 to ELSET_P3, the material axes FiberDirection and
         CrossFiberDirection, and as field data ValveFrame (4x4, input to valve coordinates),
-        CommissureAngles, AnteriorArcDegrees, TraceResidual, the annulus and free-edge perimeters,
+        CommissureAngles, AnteriorArcDegrees, TraceResidual, TraceNoise, the annulus and free-edge perimeters,
         the leaflet area, MinimumAngle and MaximumAspectRatio. Element normals point to the
         ventricular side.
       </Documentation>
@@ -106,7 +106,9 @@
           of it on the squared third differences along columns and rows, against the squared
           distances to the traced points, so that a curved leaflet does not shrink). 0 interpolates every traced point exactly, as the thesis did; 0.1 to 1
           remove tracing noise and the small folds it makes near the free edge. TraceResidual
-          (field data) reports the largest distance from a traced point to the surface.
+          (field data) reports the largest distance from a traced point to the surface, and
+          TraceNoise the tracing noise estimated from the cloud (mm). At 0 the filter warns when
+          that noise exceeds a tenth of the point spacing, where it roughens the leaflet.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NodePlacement" command="SetNodePlacement"

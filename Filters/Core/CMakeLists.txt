@@ -3,7 +3,7 @@ add_library(MitralKitCore STATIC
   Geometry.cxx
   ValveFrame.cxx
   CubicSpline.cxx
-  LeafletSurface.cxx
+  LeafletSurface.cxx TraceNoise.cxx
   CloudOrdering.cxx
   LeafletBuilder.cxx
   GridRelaxation.cxx

@@ -54,7 +54,10 @@ void SolveCyclicTridiagonal(const std::vector<double>& sub,
   }
 }
 
-bool CubicSpline::Fit(const std::vector<Point3>& knots, Ends ends, std::string* error)
+bool CubicSpline::Fit(const std::vector<Point3>& knots,
+                      Ends ends,
+                      std::string* error,
+                      Parametrization parametrization)
 {
   const bool periodic = ends == Ends::Periodic;
   const std::size_t n = knots.size();
@@ -89,6 +92,10 @@ bool CubicSpline::Fit(const std::vector<Point3>& knots, Ends ends, std::string* 
         *error = msg.str();
       }
       return false;
+    }
+    if (parametrization == Parametrization::Centripetal)
+    {
+      h[i] = std::sqrt(h[i]);
     }
     this->Parameters[i + 1] = this->Parameters[i] + h[i];
   }

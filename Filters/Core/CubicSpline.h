@@ -5,7 +5,11 @@
  * (periodic).
  *
  * The spline passes through every knot p_i at the chord-length parameter u_i
- * (u_0 = 0, u_{i+1} = u_i + |p_{i+1} - p_i|). It is evaluated in *knot-index
+ * (u_0 = 0, u_{i+1} = u_i + |p_{i+1} - p_i|), or at the centripetal one
+ * (u_{i+1} = u_i + |p_{i+1} - p_i|^½). Centripetal parameters keep a curve through unevenly
+ * spaced knots (a short step beside a long one, as where a row of leaflet nodes climbs the side
+ * of a narrow prolapsing scallop) from overshooting and looping back; on evenly spaced knots the
+ * two agree. It is evaluated in *knot-index
  * coordinates*: t = i + f means "fraction f of the way, in parameter, along interval i".
  * Sampling t at whole numbers therefore reproduces the knots exactly, which is what
  * lets a refined leaflet mesh contain every traced point as a node.
@@ -29,9 +33,18 @@ public:
     Periodic, ///< closed curve, the last knot joins the first with C² continuity
   };
 
+  enum class Parametrization
+  {
+    ChordLength, ///< u advances by the distance between consecutive knots
+    Centripetal, ///< u advances by the square root of that distance
+  };
+
   /// Fits the spline. Returns false (and fills @p error) for fewer than 2 knots
   /// (3 when periodic) or for a zero-length interval between consecutive knots.
-  bool Fit(const std::vector<Point3>& knots, Ends ends, std::string* error = nullptr);
+  bool Fit(const std::vector<Point3>& knots,
+           Ends ends,
+           std::string* error = nullptr,
+           Parametrization parametrization = Parametrization::ChordLength);
 
   /// Number of intervals: n - 1 when open, n when periodic.
   int GetNumberOfIntervals() const { return static_cast<int>(this->Parameters.size()) - 1; }
@@ -49,14 +62,16 @@ public:
   /// clamps to the ends when open.
   Point3 EvaluateAt(double t) const;
 
-  /// Point at chord-length parameter @p u in [0, GetChordLength()].
+  /// Point at parameter @p u in [0, GetChordLength()] (the chord length when fitted with
+  /// chord-length parameters).
   Point3 EvaluateAtLength(double u) const;
 
   /// Samples @p count points of an open curve evenly in chord length from the first knot to
   /// the last (first and last knots exactly).
   std::vector<Point3> ResampleByLength(int count) const;
 
-  /// Total chord length of the knot polygon (the parameter range).
+  /// The parameter range: the total chord length of the knot polygon with chord-length
+  /// parameters.
   double GetChordLength() const { return this->Parameters.back(); }
 
 private:

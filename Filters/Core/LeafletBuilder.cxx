@@ -2,6 +2,7 @@
 #include "LeafletBuilder.h"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace mitral
@@ -139,9 +140,22 @@ bool BuildLeaflet(const PointCloud& cloud,
     }
     else
     {
-      out << ". Local folds like these come from tracing noise: set Smoothing above 0 (e.g. 1) "
+      out << ". Local folds like these come from tracing noise: set Smoothing above 0 (e.g. 0.6) "
              "to smooth them out.";
     }
+    leaflet.Warnings.push_back(out.str());
+  }
+  leaflet.TraceNoise = EstimateTraceNoise(cloud);
+  const TraceNoiseEstimate& noise = leaflet.TraceNoise;
+  if (!(parameters.Surface.Smoothing > 0.0) && noise.Ratio() > NoisyTraceRatio)
+  {
+    std::ostringstream out;
+    out.precision(2);
+    out << "The trace looks noisy: about " << noise.Noise << " mm of tracing noise, " << std::fixed
+        << std::setprecision(0) << 100.0 * noise.Ratio() << " % of the point spacing ("
+        << std::setprecision(2) << noise.Spacing
+        << " mm). Meshed as traced, the leaflet is rough and its area too large: set Smoothing "
+           "above 0 (e.g. 0.6) to smooth it.";
     leaflet.Warnings.push_back(out.str());
   }
   if (progress)

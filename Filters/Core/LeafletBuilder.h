@@ -12,6 +12,7 @@
 #include "LeafletMesh.h"
 #include "LeafletSurface.h"
 #include "MeshQuality.h"
+#include "TraceNoise.h"
 #include "ValveFrame.h"
 
 #include <functional>
@@ -38,6 +39,7 @@ struct Leaflet
   QualitySummary Quality;
   LeafletMeasures Measures;
   double TraceResidual = 0.0; ///< mm, largest distance from a traced point to the mesh
+  TraceNoiseEstimate TraceNoise; ///< of the cloud as traced (TraceNoise.h)
   std::vector<std::string> Warnings;
   /// The cloud's columns and rows as read from its order (BuildLeafletFromPoints with columns
   /// 0 only; Columns stays 0 otherwise).
@@ -45,7 +47,7 @@ struct Leaflet
 };
 
 /// Builds the leaflet of @p cloud. False, with @p error naming the value, when the parameters or
-/// the cloud cannot give a mesh; warnings (ordering, folds, flat heights, units) go to
+/// the cloud cannot give a mesh; warnings (ordering, folds, noise, flat heights, units) go to
 /// Leaflet::Warnings.
 bool BuildLeaflet(const PointCloud& cloud,
                   const LeafletParameters& parameters,

@@ -158,6 +158,11 @@ namespace
 constexpr double RelaxationAngle = 16.0;
 constexpr int RelaxationSweeps = 8;
 
+/// The node rows run around the annulus through one point per traced column. Where a row climbs
+/// the side of a narrow scallop, a step of 6 mm follows one of 2 mm; a chord-length spline then
+/// overshoots and folds the surface, where a centripetal one follows the points.
+constexpr CubicSpline::Parametrization RowParameters = CubicSpline::Parametrization::Centripetal;
+
 /// Node spacing around the annulus grows as (column length)^HeightExponent: 1 would give every
 /// cell the same width-to-height ratio; 3/4 keeps most of that while the free-edge nodes, where
 /// the chordae insert, stay closer to evenly spaced.
@@ -375,7 +380,8 @@ bool FitLeafletSurface(const PointCloud& traced,
       knots[static_cast<std::size_t>(c)] = radial[static_cast<std::size_t>(c)][i];
     }
     std::string why;
-    if (!rings[static_cast<std::size_t>(i)].Fit(knots, CubicSpline::Ends::Periodic, &why))
+    if (!rings[static_cast<std::size_t>(i)].Fit(
+          knots, CubicSpline::Ends::Periodic, &why, RowParameters))
     {
       if (error)
       {
@@ -447,7 +453,7 @@ bool FitLeafletSurface(const PointCloud& traced,
         const CubicSpline& column = columnSplines[static_cast<std::size_t>(c)];
         across[static_cast<std::size_t>(c)] = column.EvaluateAtLength(s * column.GetChordLength());
       }
-      ring.Fit(across, CubicSpline::Ends::Periodic);
+      ring.Fit(across, CubicSpline::Ends::Periodic, nullptr, RowParameters);
       return ring.EvaluateAt(t);
     };
     std::vector<double> t(grid.Nodes.size());

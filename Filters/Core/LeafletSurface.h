@@ -13,7 +13,8 @@
  *     untouched, where second differences shrink it; s/4 damps point-to-point noise (the
  *     highest frequency, |Δ³|² = 64 against |Δ²|² = 16) as s does with second differences;
  *  1. each input column c (R points, annulus → free edge) gets an open natural cubic spline;
- *  2. each node row gets a periodic cubic spline through one point per column.
+ *  2. each node row gets a periodic cubic spline through one point per column, with centripetal
+ *     parameters (CubicSpline.h), which follow a row that climbs a narrow scallop without looping;
  * Where the nodes go:
  *  - `NodePlacement::Graded` (default): along each column evenly in chord length; around the
  *    annulus so that the local node spacing grows with the local leaflet height h as h^(3/4)

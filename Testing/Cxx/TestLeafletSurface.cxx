@@ -9,11 +9,13 @@
 #include "LeafletSurface.h"
 #include "MeshQuality.h"
 #include "TestHarness.h"
+#include "TraceNoise.h"
 #include "ValveFrame.h"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -353,8 +355,76 @@ void TestColumnHeight()
   CHECK_NEAR(ColumnHeight(smoothed, 0, 6, &folded), 5.0, 1e-12);
 }
 
+/// The tracing noise read from the cloud: nearly none on the analytic valve, the noise added
+/// to it within 15 %, and a narrow bump (a real feature) not taken for noise; the builder asks
+/// for Smoothing only where the noise is above a tenth of the point spacing.
+void TestTraceNoise()
+{
+  const AnalyticValve valve;
+  PointCloud cloud;
+  CHECK(MakePointCloud(valve.Cloud(36, 10), 36, cloud, nullptr));
+  const TraceNoiseEstimate clean = EstimateTraceNoise(cloud);
+  CHECK(clean.Spacing > 1.0 && clean.Spacing < 4.0);
+  CHECK(clean.Noise < 0.02);
+
+  // A bump 4 mm high over three columns, on rows 2-5: its third differences are large, but few.
+  PointCloud bumped = cloud;
+  for (int c = 4; c <= 6; ++c)
+  {
+    for (int r = 2; r <= 5; ++r)
+    {
+      bumped.Points[static_cast<std::size_t>(c * 10 + r)] += (c == 5 ? 4.0 : 2.0) * Point3::UnitZ();
+    }
+  }
+  CHECK(EstimateTraceNoise(bumped).Noise < 0.05);
+
+  // Gaussian noise (a fixed linear congruential sequence and the Box–Muller transform).
+  std::uint64_t state = 12345;
+  auto uniform = [&]()
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (static_cast<double>(state >> 11) + 0.5) / 9007199254740992.0;
+  };
+  for (const double sigma : { 0.1, 0.3 })
+  {
+    PointCloud noisy = cloud;
+    for (Point3& p : noisy.Points)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] += sigma * std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * Pi * uniform());
+      }
+    }
+    const TraceNoiseEstimate estimate = EstimateTraceNoise(noisy);
+    std::cout << "trace noise " << sigma << " mm: estimated " << estimate.Noise << " mm, spacing "
+              << estimate.Spacing << " mm\n";
+    CHECK(std::fabs(estimate.Noise - sigma) < 0.15 * sigma);
+
+    LeafletParameters parameters;
+    Leaflet leaflet;
+    std::string error;
+    CHECK(BuildLeaflet(noisy, parameters, leaflet, &error));
+    CHECK(leaflet.TraceNoise.Noise == estimate.Noise);
+    bool asked = false;
+    for (const std::string& warning : leaflet.Warnings)
+    {
+      asked = asked || warning.find("The trace looks noisy") != std::string::npos;
+    }
+    CHECK(asked == (estimate.Ratio() > NoisyTraceRatio));
+    CHECK(asked == (sigma > 0.2)); // 0.1 mm is 5 % of this cloud's spacing, 0.3 mm 14 %
+    parameters.Surface.Smoothing = 0.6;
+    CHECK(BuildLeaflet(noisy, parameters, leaflet, &error));
+    for (const std::string& warning : leaflet.Warnings)
+    {
+      CHECK(warning.find("The trace looks noisy") == std::string::npos);
+    }
+  }
+  CHECK(EstimateTraceNoise(PointCloud()).Noise == 0.0);
+}
+
 int main()
 {
+  TestTraceNoise();
   TestColumnHeight();
   TestExactRefinement(36, 10, 4, 2);
   TestExactRefinement(48, 12, 3, 4);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkResectionClip on the sample valves: a P2 quadrangular and an A2 triangular resection,
 // straight cuts, areas, suture pairs, chordae afterwards, and bad input.
+#include "FamilySmoothing.h"
 #include "FilterTestUtilities.h"
 #include "MitralArrays.h"
 #include "ShellTopology.h"
@@ -541,9 +542,10 @@ void TestFamilyPresets(const std::string& directory)
   for (const mitraltest::FamilyValve& valve : family)
   {
     vtkNew<vtkPointCloudToLeaflet> leaflet;
-    leaflet->SetInputData(mitraltest::ReadCloudCsv(valve.Csv));
+    vtkSmartPointer<vtkPolyData> cloud = mitraltest::ReadCloudCsv(valve.Csv);
+    leaflet->SetInputData(cloud);
     leaflet->SetCircumferentialPoints(valve.Columns);
-    leaflet->SetSmoothing(valve.Smooth ? 0.0 : mitraltest::FamilyNoisySmoothing);
+    leaflet->SetSmoothing(mitraltest::AdvisedSmoothing(cloud, valve.Columns));
     for (const bool strip : { true, false })
     {
       vtkNew<mitraltest::MessageCatcher> catcher;

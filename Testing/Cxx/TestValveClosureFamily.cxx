@@ -10,6 +10,7 @@
 // A table per valve: iterations, solve time, coaptation, orifice, highest prolapse. With --digest
 // every closure measure is printed to 12 digits (all but the solve time), the figures a refactor of
 // the solver must leave unchanged.
+#include "FamilySmoothing.h"
 #include "FilterTestUtilities.h"
 #include "TestHarness.h"
 #include "ValveFamily.h"
@@ -34,8 +35,6 @@
 
 namespace
 {
-/// Smoothing of the noisy members, as TestValveFamily meshes them (ValveFamily.h).
-constexpr double NoisySmoothing = mitraltest::FamilyNoisySmoothing;
 /// Penetration allowed: a node may come this fraction of the thickness closer to an opposing
 /// mid-surface than one thickness. The penalty costs 2 % of h where the contact pressure equals
 /// the peak pressure; where a free edge is pinched between the other leaflet and its chordae the
@@ -297,7 +296,7 @@ int main(int argc, char* argv[])
     CloseValve(valve.Name,
                valve.Csv,
                valve.Columns,
-               valve.Smooth ? 0.0 : NoisySmoothing,
+               mitraltest::AdvisedSmoothing(mitraltest::ReadCloudCsv(valve.Csv), valve.Columns),
                valve.Closed,
                valve.ProlapseSegment);
   }

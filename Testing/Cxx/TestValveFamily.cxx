@@ -4,6 +4,7 @@
 // R from 8 to 16, closed valves, any pose): element quality, commissures and anterior area
 // against the generator's truth, no chord through the leaflet, and folds reported only where
 // the generator put one.
+#include "FamilySmoothing.h"
 #include "FilterTestUtilities.h"
 #include "TestHarness.h"
 #include "ValveFamily.h"
@@ -26,17 +27,14 @@ using mitraltest::FieldValue;
 
 namespace
 {
-/// Smoothing used on the noisy members (ValveFamily.h; a second argument replaces it).
+/// Smoothing used where meshing as traced asks for it (ValveFamily.h; a second argument replaces
+/// it, a third "all" applies it to every noisy member whether asked for or not).
 double NoisySmoothing = mitraltest::FamilyNoisySmoothing;
+bool SmoothEveryNoisyMember = false;
 
 /// Checks that these members do not meet yet, each with what limits it. They are measured and
-/// printed, not asserted; every other check of every member is asserted.
-const std::map<std::string, std::set<std::string>> KnownShortfalls = {
-  // A 6 mm, narrow A2 hump traced with 0.1 mm noise: interpolated as traced, the noise folds
-  // the hump's cells (and adds 4 % of anterior area); smoothed enough to unfold them, the hump
-  // itself is flattened (anterior area 4.1 % short).
-  { "p02_prolapse_A2_48x12", { "area" } },
-};
+/// printed, not asserted; every other check of every member is asserted. None at present.
+const std::map<std::string, std::set<std::string>> KnownShortfalls = {};
 
 /// Asserts @p ok unless @p check is a known shortfall of @p valve, which is only reported.
 void Expect(const std::string& valve, const std::string& check, bool ok)
@@ -85,12 +83,16 @@ void CheckValve(const mitraltest::FamilyValve& valve)
 {
   vtkSmartPointer<vtkPolyData> cloud = mitraltest::ReadCloudCsv(valve.Csv);
   CHECK(cloud->GetNumberOfPoints() == valve.Columns * valve.Rows);
+  // Meshed as a user would: as traced, then with Smoothing where the filter asks for it.
+  std::string advice;
+  const bool asked = mitraltest::AdvisedSmoothing(cloud, valve.Columns, &advice) > 0.0;
+  const bool smoothed = asked || (SmoothEveryNoisyMember && !valve.Smooth);
   vtkNew<mitraltest::MessageCatcher> catcher;
   vtkNew<vtkPointCloudToLeaflet> leaflet;
   catcher->Watch(leaflet);
   leaflet->SetInputData(cloud);
   leaflet->SetCircumferentialPoints(valve.Columns);
-  leaflet->SetSmoothing(valve.Smooth ? 0.0 : NoisySmoothing);
+  leaflet->SetSmoothing(smoothed ? NoisySmoothing : 0.0);
   vtkNew<vtkChordaeGenerator> chordae;
   catcher->Watch(chordae);
   chordae->SetInputConnection(leaflet->GetOutputPort());
@@ -129,12 +131,14 @@ void CheckValve(const mitraltest::FamilyValve& valve)
   const double aspect = FieldValue(mesh, "MaximumAspectRatio");
   const double crossing = FieldValue(withChordae, "CrossingChordCount");
   const bool foldWarning = catcher->WarningHas("folds over itself");
+  const double noise = FieldValue(mesh, "TraceNoise");
   std::cout << std::left << std::setw(32) << valve.Name << std::right << std::fixed
             << std::setprecision(2) << " min " << std::setw(5) << minAngle << " deg, aspect "
-            << aspect << ", commissures off by " << commissureError << " deg, axis off by "
-            << tilt << " deg, anterior area " << anterior << " vs " << valve.AnteriorArea
-            << " mm2 (" << 100.0 * anteriorError << " %), crossing chords " << crossing
-            << ", trace residual " << FieldValue(mesh, "TraceResidual") << " mm"
+            << aspect << ", commissures off by " << commissureError << " deg, axis off by " << tilt
+            << " deg, anterior area " << anterior << " vs " << valve.AnteriorArea << " mm2 ("
+            << 100.0 * anteriorError << " %), crossing chords " << crossing << ", trace residual "
+            << FieldValue(mesh, "TraceResidual") << " mm, noise " << noise << " mm (generator "
+            << valve.NoiseSd << "), " << (smoothed ? "smoothed" : "as traced")
             << (foldWarning ? ", fold warning" : "") << "\n";
   Expect(valve.Name, "quality", minAngle >= 15.0 && aspect <= 5.0);
   Expect(valve.Name, "commissures", commissureError <= 5.0);
@@ -142,6 +146,12 @@ void CheckValve(const mitraltest::FamilyValve& valve)
   Expect(valve.Name, "area", anteriorError <= 0.03);
   Expect(valve.Name, "crossing", crossing == 0.0);
   Expect(valve.Name, "folds", !foldWarning); // smooth valves have none; the noisy ones are smoothed
+  // A smooth trace is never asked to be smoothed; the noise estimate finds the generator's.
+  Expect(valve.Name, "no smoothing asked", !valve.Smooth || !asked);
+  Expect(valve.Name,
+         "noise estimate",
+         valve.Smooth ? noise < 0.1 : std::fabs(noise - valve.NoiseSd) <= 0.25 * valve.NoiseSd);
+  Expect(valve.Name, "folded trace asks for smoothing", !valve.Folded || asked);
   CHECK(withChordae->GetNumberOfCells() > 3360);
 
   // A genuinely folded trace, meshed as traced (Smoothing 0), is reported with its place.
@@ -169,6 +179,7 @@ int main(int argc, char* argv[])
   {
     NoisySmoothing = std::atof(argv[2]);
   }
+  SmoothEveryNoisyMember = argc > 3 && std::string(argv[3]) == "all";
   const std::vector<mitraltest::FamilyValve> family = mitraltest::ReadFamily(familyDir);
   std::cout << family.size() << " valves in " << familyDir << "\n";
   CHECK(family.size() >= 20);

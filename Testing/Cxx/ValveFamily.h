@@ -20,8 +20,9 @@
 
 namespace mitraltest
 {
-/// PointCloudToLeaflet's Smoothing on the family's noisy members (0.1–0.3 mm tracing noise):
-/// the middle of the documented 0.1–1, enough to smooth the folds of every folded member.
+/// PointCloudToLeaflet's Smoothing where meshing a member as traced asks for it (a fold, or
+/// tracing noise above a tenth of the point spacing; FamilySmoothing.h): the middle of the
+/// documented 0.1–1, enough to smooth the folds of every folded member.
 constexpr double FamilyNoisySmoothing = 0.6;
 
 struct FamilyValve
@@ -33,6 +34,7 @@ struct FamilyValve
   bool Closed = false;
   bool Smooth = true;
   bool Folded = false;
+  double NoiseSd = 0.0; ///< mm, the generator's tracing noise
   std::array<Eigen::Vector3d, 2> CommissurePoints;
   std::array<double, 2> CommissureAngles{ { 0.0, 0.0 } }; ///< generator's own frame, degrees
   Eigen::Vector3d AtrialNormal = Eigen::Vector3d::UnitZ();
@@ -68,6 +70,7 @@ inline FamilyValve ReadFamilyValve(const std::string& directory, const std::stri
                              truth.at("commissure_angles_canonical").at(1).get<double>() };
   valve.AtrialNormal = JsonPoint(truth.at("atrial_normal"));
   valve.AnteriorArea = truth.at("anterior_area").get<double>();
+  valve.NoiseSd = truth.value("noise_sd_mm", 0.0);
   valve.PosteriorArea = truth.at("posterior_area").get<double>();
   valve.LeafletArea = truth.at("leaflet_area").get<double>();
   valve.AnnulusPerimeter = truth.value("annulus_perimeter", 0.0);
