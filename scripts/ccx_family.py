@@ -13,7 +13,8 @@ scripts/cohort.py (--dialect CalculiX --no-closure, OUT/decks), and each deck is
 own folder OUT/runs/CASE by `ccx -i job` with a wall-clock limit. A row says how far the
 pressure step got: `Job finished` or how ccx stopped (its last *ERROR line, or the limit), the
 pressure reached (the last converged increment of the step that carries the *DLOAD, as a
-fraction of its ramp time, the whole step or, for a damped dynamic step, its first half, times
+fraction of the time by which the *DLOAD's amplitude peaks, read from the deck: the whole step
+without an amplitude, the first half of a damped dynamic step; times
 the deck's peak pressure), the increments and the cutbacks
 (attempts that did not converge, marked U in the .sta file) ccx needed, and the wall-clock time. The table goes to stdout and
 to OUT/ccx_family.md; the exit status is the number of cases that did not reach full pressure.
@@ -76,8 +77,9 @@ def solve(deck, folder, timeout, threads):
         index = loaded[-1]
         period, peak = steps[index]["period"] or 1.0, steps[index]["pressure"]
         times = [row[2] for row in status if row[0] == index + 1]
-        # A damped dynamic pressure step rises over the first half of its step, then holds.
-        ramp = 0.5 * period if steps[index].get("dynamic") else period
+        # The pressure is full once the *DLOAD's amplitude peaks (a damped dynamic step's rises
+        # over the first half of its step, then holds); without an amplitude, at the step's end.
+        ramp = steps[index]["full_load"] * period
         reached = min(1.0, max(times) / ramp) if times else 0.0
     errors = [line.strip() for line in log.splitlines() if "*ERROR" in line]
     if code is None:

@@ -40,15 +40,17 @@ def data_lines(lines, start):
 
 def read_deck(path):
     """Nodes, node sets, steps (each its period, whether it is dynamic, prescribed suture
-    displacements and the pressure its *DLOAD applies, None without one), the peak pressure,
-    grounded springs, shells and the inertia: the first *DENSITY, *DAMPING ALPHA (0 without
-    one) and *SHELL SECTION thickness."""
+    displacements, the pressure its *DLOAD applies, None without one, and "full_load", the
+    fraction of the step by which the *DLOAD's amplitude first reaches its peak, 1 without one),
+    the peak pressure, grounded springs, shells and the inertia: the first *DENSITY, *DAMPING
+    ALPHA (0 without one) and *SHELL SECTION thickness."""
     with open(path) as f:
         lines = f.read().splitlines()
     nodes, sets, steps, pressure = {}, {}, [], None
     springs, stiffness, spring_set, shells = {}, {}, None, []
     inertia = {"density": 0.0, "alpha": 0.0, "thickness": 0.0}
     used = set()
+    amplitudes = {}  # name: the time of its first peak, as a fraction of the step
     i = 0
     while i < len(lines):
         line = lines[i]
@@ -80,8 +82,14 @@ def read_deck(path):
             inertia["alpha"] = float(re.search(r"ALPHA=([-+0-9.EeDd]+)", params).group(1))
         elif keyword == "*SHELL SECTION" and not inertia["thickness"]:
             inertia["thickness"] = float(rows[0][0])
+        elif keyword == "*AMPLITUDE":
+            values = [float(v) for row in rows for v in row if v]
+            pairs = list(zip(values[0::2], values[1::2]))
+            peak = max(a for _, a in pairs)
+            amplitudes[re.search(r"NAME=([A-Z0-9_]+)", params).group(1)] = next(
+                t for t, a in pairs if a == peak)
         elif keyword == "*STEP":
-            steps.append({"period": None, "prescribed": {}, "pressure": None})
+            steps.append({"period": None, "prescribed": {}, "pressure": None, "full_load": 1.0})
         elif keyword in ("*STATIC", "*DYNAMIC") and steps:
             steps[-1]["period"] = float(rows[0][1]) if rows and len(rows[0]) > 1 else 1.0
             steps[-1]["dynamic"] = keyword == "*DYNAMIC"
@@ -92,6 +100,9 @@ def read_deck(path):
                     steps[-1]["prescribed"][int(row[0])][int(row[1]) - 1] = float(row[3])
         elif keyword == "*DLOAD" and steps:
             pressure = steps[-1]["pressure"] = abs(float(rows[0][2]))
+            named = re.search(r"AMPLITUDE=([A-Z0-9_]+)", params)
+            if named:
+                steps[-1]["full_load"] = amplitudes[named.group(1)]
         i = nxt
     grounded = [(node, stiffness[name][0], stiffness[name][1])
                 for name, ids in springs.items() for node in ids]
