@@ -345,6 +345,10 @@ std::size_t FirstDynamicStep(const DeckPlan& plan, const DeckOptions& o)
   return none;
 }
 
+/// ccx's C_n: the largest correction of an iteration, as a fraction of the increment's largest
+/// displacement, below which (with the force residual converged) an increment converges.
+constexpr double DisplacementCorrection = 0.05;
+
 /// An NLGEOM step of unit time, static or damped dynamic: loads ramp linearly over it
 /// (CalculiX's default for a static step; AMPLITUDE=RAMP for a dynamic one, whose default
 /// would apply them at once).
@@ -360,7 +364,14 @@ void WriteStep(std::ostream& out, bool dynamic, double initial, double maximum)
     out << "*STEP, NLGEOM, INC=1000\n*STATIC\n" << Numbers({ initial, 1, 1e-5, maximum }) << "\n";
   }
   out << "** Increments grow after up to 6 iterations (default 4).\n"
-      << "*CONTROLS, PARAMETERS=TIME INCREMENTATION\n4, 8, 9, 16, 10, 6, 0, 5\n";
+      << "*CONTROLS, PARAMETERS=TIME INCREMENTATION\n4, 8, 9, 16, 10, 6, 0, 5\n"
+      << "** Convergence: the force residual within 0.5 % of the average force, as by default;\n"
+      << "** the largest displacement correction within 5 % of the increment's largest\n"
+      << "** displacement (default 1 %), because the nodes ccx adds to expand the shells and\n"
+      << "** beams keep nearly free modes whose corrections swing by 1-2 % of the increment\n"
+      << "** while the forces already balance.\n"
+      << "*CONTROLS, PARAMETERS=FIELD\n"
+      << Numbers({ 0.005, DisplacementCorrection, 0, 0, 0.02, 1e-5, 1e-3, 1e-8 }) << "\n";
 }
 
 /// Results on the original shells and chordae (.frd); the free edge's displacements also go
