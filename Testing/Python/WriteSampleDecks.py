@@ -20,7 +20,7 @@ def main():
     for case in mitraltest.SAMPLE_CASES:
         leaflet = PointCloudToLeaflet(Input=CSVReader(FileName=[mitraltest.sample(case)]))
         # The intact dilated valve, with its commissures detected at +-90 deg, stops at about
-        # 60 % of 120 mmHg in ccx 2.20 (too many cutbacks): its deck is solved to 60 mmHg.
+        # 75 % of 120 mmHg in ccx 2.20 (too many cutbacks): its deck is solved to 60 mmHg.
         fraction = 0.5 if case == "dilated_annulus" else 1.0
         SaveData(os.path.join(out, case + ".inp"), proxy=ChordaeGenerator(Input=leaflet),
                  Dialect="CalculiX", CalculixPressureFraction=fraction)
