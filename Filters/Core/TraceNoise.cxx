@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mitral
 {
@@ -59,8 +60,8 @@ TraceNoiseEstimate EstimateTraceNoise(const PointCloud& cloud)
       steps.push_back((at(c + 1, r) - at(c, r)).norm());
     }
   }
-  estimate.Noise = Median(third) / (0.6745 * std::sqrt(20.0));
-  estimate.Spacing = Median(steps);
+  estimate.Noise = Median(std::move(third)) / (0.6745 * std::sqrt(20.0));
+  estimate.Spacing = Median(std::move(steps));
   return estimate;
 }
 }

@@ -7,14 +7,12 @@
 #include "ValveFamily.h"
 #include "vtkPointCloudToLeaflet.h"
 
-#include <string>
-
 namespace mitraltest
 {
 /// Meshes @p cloud as traced (Smoothing 0) and returns FamilyNoisySmoothing when the filter then
 /// asks for smoothing (a fold, or tracing noise above a tenth of the point spacing), else 0, as a
-/// user who reads the warnings would. @p advice, when given, receives the filter's warnings.
-inline double AdvisedSmoothing(vtkPolyData* cloud, int columns, std::string* advice = nullptr)
+/// user who reads the warnings would.
+inline double AdvisedSmoothing(vtkPolyData* cloud, int columns)
 {
   vtkNew<MessageCatcher> catcher;
   vtkNew<vtkPointCloudToLeaflet> traced;
@@ -22,10 +20,6 @@ inline double AdvisedSmoothing(vtkPolyData* cloud, int columns, std::string* adv
   traced->SetInputData(cloud);
   traced->SetCircumferentialPoints(columns);
   traced->Update();
-  if (advice)
-  {
-    *advice = catcher->Warning;
-  }
   return catcher->WarningHas("set Smoothing") ? FamilyNoisySmoothing : 0.0;
 }
 }

@@ -84,8 +84,7 @@ void CheckValve(const mitraltest::FamilyValve& valve)
   vtkSmartPointer<vtkPolyData> cloud = mitraltest::ReadCloudCsv(valve.Csv);
   CHECK(cloud->GetNumberOfPoints() == valve.Columns * valve.Rows);
   // Meshed as a user would: as traced, then with Smoothing where the filter asks for it.
-  std::string advice;
-  const bool asked = mitraltest::AdvisedSmoothing(cloud, valve.Columns, &advice) > 0.0;
+  const bool asked = mitraltest::AdvisedSmoothing(cloud, valve.Columns) > 0.0;
   const bool smoothed = asked || (SmoothEveryNoisyMember && !valve.Smooth);
   vtkNew<mitraltest::MessageCatcher> catcher;
   vtkNew<vtkPointCloudToLeaflet> leaflet;
