@@ -71,6 +71,10 @@ int main()
   const double b = valve.SemiAxisY;
   CHECK_NEAR(m["AnteroposteriorDiameter"], 2.0 * a, 1e-9);
   CHECK_NEAR(m["CommissuralDiameter"], 2.0 * b, 1e-9);
+  // AP over the largest transverse extent, which the ellipse reaches at its nodes at ±90°.
+  CHECK_NEAR(m["SphericityIndex"], a / b, 1e-9);
+  CHECK_NEAR(m["CommissureAngle1"], 90.0, 1e-9);
+  CHECK_NEAR(m["CommissureAngle2"], 270.0, 1e-9);
   CHECK_NEAR(m["AnnularHeight"], valve.SaddleHeight, 1e-9);
   // The 96 annulus nodes at even angles form an affine image of a regular 96-gon.
   // Half the nodes are spline-interpolated between the traced columns: 1e-4 relative.
@@ -95,6 +99,22 @@ int main()
   CHECK(m["NodeCount"] == mesh->GetNumberOfPoints());
   CHECK_NEAR(m["MinimumAngle"], FieldValue(mesh, "MinimumAngle"), 1e-9);
   CHECK(m.count("CutEdge1Length") == 0);
+
+  // Commissures at ±60° (polar angles in the valve frame): the commissural diameter is their
+  // chord, 2 r(60°) sin 60° on the ellipse r(φ) = a b / √(b² cos² φ + a² sin² φ), measured on the
+  // 96-gon of annulus nodes, while the sphericity index keeps the largest transverse extent, 2 b.
+  leaflet->SetAnteriorArc(120.0);
+  chordae->Update();
+  std::map<std::string, double> narrow =
+    Measure(vtkUnstructuredGrid::SafeDownCast(chordae->GetOutput()));
+  CHECK_NEAR(narrow["CommissureAngle1"], 60.0, 1e-9);
+  CHECK_NEAR(narrow["CommissureAngle2"], 300.0, 1e-9);
+  const double r60 = a * b / std::sqrt(b * b * 0.25 + a * a * 0.75);
+  CHECK_NEAR(narrow["CommissuralDiameter"], 2.0 * r60 * std::sin(pi / 3.0), 0.02);
+  CHECK_NEAR(narrow["AnteroposteriorDiameter"], 2.0 * a, 1e-9);
+  CHECK_NEAR(narrow["SphericityIndex"], a / b, 1e-9);
+  leaflet->SetAnteriorArc(180.0);
+  chordae->Update();
 
   // After a resection: the cut-edge lengths agree with ResectionClip's.
   vtkNew<vtkResectionClip> clip;
